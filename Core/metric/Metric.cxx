@@ -1,0 +1,148 @@
+#include "metric/Metric.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace metricalign
+{
+
+Metric Metric::fromMatrix(const Mat3& a)
+{
+  // Symmetrise on the way in: callers may pass round-off asymmetric products.
+  return Metric(a(0, 0), a(1, 1), a(2, 2), 0.5 * (a(0, 1) + a(1, 0)), 0.5 * (a(1, 2) + a(2, 1)),
+    0.5 * (a(0, 2) + a(2, 0)));
+}
+
+Metric Metric::isotropic(double h)
+{
+  const double l = 1.0 / (h * h);
+  return Metric(l, l, l, 0.0, 0.0, 0.0);
+}
+
+Metric Metric::fromSizes(const Vec3& h, const Mat3& R)
+{
+  return fromEigen(h.cwiseProduct(h).cwiseInverse(), R);
+}
+
+Metric Metric::fromEigen(const Vec3& lambda, const Mat3& R)
+{
+  return fromMatrix(R * lambda.asDiagonal() * R.transpose());
+}
+
+Mat3 Metric::matrix() const
+{
+  Mat3 a;
+  a << m[0], m[3], m[5], m[3], m[1], m[4], m[5], m[4], m[2];
+  return a;
+}
+
+double Metric::determinant() const
+{
+  return m[0] * (m[1] * m[2] - m[4] * m[4]) - m[3] * (m[3] * m[2] - m[4] * m[5]) +
+    m[5] * (m[3] * m[4] - m[1] * m[5]);
+}
+
+double Metric::lengthSquared(const Vec3& v) const
+{
+  return m[0] * v[0] * v[0] + m[1] * v[1] * v[1] + m[2] * v[2] * v[2] +
+    2.0 * (m[3] * v[0] * v[1] + m[4] * v[1] * v[2] + m[5] * v[0] * v[2]);
+}
+
+double Metric::length(const Vec3& v) const
+{
+  return std::sqrt(std::max(0.0, lengthSquared(v)));
+}
+
+MetricEigen decompose(const Metric& metric)
+{
+  // Scale to unit magnitude first: computeDirect loses relative accuracy on tensors
+  // whose entries are far from 1 (metrics routinely span 1e-4..1e8).
+  const Mat3 a = metric.matrix();
+  const double scale = a.cwiseAbs().maxCoeff();
+  MetricEigen result;
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    result.lambda = Vec3::Zero();
+    result.R = Mat3::Identity();
+    return result;
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(a / scale);
+  // Eigen returns ascending eigenvalues; we store descending (ascending sizes).
+  const Vec3 ev = solver.eigenvalues();
+  const Mat3 vecs = solver.eigenvectors();
+  for (int i = 0; i < 3; ++i)
+  {
+    result.lambda[i] = ev[2 - i] * scale;
+    result.R.col(i) = vecs.col(2 - i);
+  }
+  // The closed-form solver loses relative accuracy on the small eigenvalues of strongly
+  // anisotropic tensors and on nearly repeated ones (non-orthonormal basis); the iterative
+  // QL solver is accurate there, at a few times the cost.
+  const double orthoError = (result.R.transpose() * result.R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  const bool illConditioned = result.lambda[2] < 1e-3 * result.lambda[0];
+  if (orthoError > 1e-8 || illConditioned)
+  {
+    solver.compute(a / scale);
+    const Mat3 vecs2 = solver.eigenvectors();
+    for (int i = 0; i < 3; ++i)
+    {
+      result.R.col(i) = vecs2.col(2 - i);
+      // Rayleigh quotient: accurate to the eigenvector error squared.
+      result.lambda[i] = result.R.col(i).dot(a * result.R.col(i));
+    }
+  }
+  return result;
+}
+
+Metric logOf(const Metric& metric)
+{
+  MetricEigen e = decompose(metric);
+  Vec3 l;
+  for (int i = 0; i < 3; ++i)
+  {
+    l[i] = std::log(std::max(e.lambda[i], 1e-300));
+  }
+  return Metric::fromEigen(l, e.R);
+}
+
+Metric expOf(const Metric& logMetric)
+{
+  MetricEigen e = decompose(logMetric);
+  // decompose() rescales by the max magnitude, which is fine for a log tensor too
+  // (entries may be negative; eigenvalues of a symmetric matrix are real).
+  Vec3 l = e.lambda.array().exp();
+  return Metric::fromEigen(l, e.R);
+}
+
+double edgeLengthFromEnds(double la, double lb)
+{
+  const double diff = la - lb;
+  const double largest = std::max(la, lb);
+  if (!(largest > 0.0))
+  {
+    return 0.0;
+  }
+  if (std::abs(diff) <= 1e-3 * largest)
+  {
+    return 0.5 * (la + lb);
+  }
+  return diff / std::log(la / lb);
+}
+
+double edgeLength(const Metric& ma, const Metric& mb, const Vec3& v)
+{
+  return edgeLengthFromEnds(ma.length(v), mb.length(v));
+}
+
+double tetVolume(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
+{
+  return (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
+}
+
+double metricVolume(const Metric& metric, const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
+{
+  return tetVolume(p0, p1, p2, p3) * std::sqrt(std::max(0.0, metric.determinant()));
+}
+
+} // namespace metricalign
