@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace metricalign
 {
@@ -38,8 +39,41 @@ Mat3 Metric::matrix() const
 
 double Metric::determinant() const
 {
-  return m[0] * (m[1] * m[2] - m[4] * m[4]) - m[3] * (m[3] * m[2] - m[4] * m[5]) +
-    m[5] * (m[3] * m[4] - m[1] * m[5]);
+  // Symmetric elimination with diagonal pivoting (largest diagonal first). The cofactor
+  // expansion cancels catastrophically on strongly anisotropic tensors (terms ~ lambda_max^3
+  // against det ~ lambda_max * lambda_mid * lambda_min: 1% error at a 1e5 size ratio);
+  // pivoted elimination is backward stable for SPD input.
+  Mat3 a = matrix();
+  int order[3] = { 0, 1, 2 };
+  if (a(order[1], order[1]) > a(order[0], order[0]))
+  {
+    std::swap(order[0], order[1]);
+  }
+  if (a(order[2], order[2]) > a(order[0], order[0]))
+  {
+    std::swap(order[0], order[2]);
+  }
+  const int p = order[0];
+  const double pivot = a(p, p);
+  if (!(pivot > 0.0))
+  {
+    // Not SPD (no positive diagonal): the plain expansion is as good as anything here.
+    return m[0] * (m[1] * m[2] - m[4] * m[4]) - m[3] * (m[3] * m[2] - m[4] * m[5]) +
+      m[5] * (m[3] * m[4] - m[1] * m[5]);
+  }
+  const int i = order[1];
+  const int j = order[2];
+  const double sii = a(i, i) - a(i, p) * a(p, i) / pivot;
+  const double sjj = a(j, j) - a(j, p) * a(p, j) / pivot;
+  const double sij = a(i, j) - a(i, p) * a(p, j) / pivot;
+  // 2x2 Schur complement, again pivoting on its larger diagonal.
+  const double big = std::max(sii, sjj);
+  const double small = std::min(sii, sjj);
+  if (!(big > 0.0))
+  {
+    return pivot * (sii * sjj - sij * sij);
+  }
+  return pivot * big * (small - sij * sij / big);
 }
 
 double Metric::lengthSquared(const Vec3& v) const
@@ -81,15 +115,33 @@ MetricEigen decompose(const Metric& metric)
   // QL solver is accurate there, at a few times the cost.
   const double orthoError = (result.R.transpose() * result.R - Mat3::Identity()).cwiseAbs().maxCoeff();
   const bool illConditioned = result.lambda[2] < 1e-3 * result.lambda[0];
-  if (orthoError > 1e-8 || illConditioned)
+  // (A basis 3e-9 off orthonormal was seen to carry eigenvalue errors of 4e-7 relative on a
+  // repeated pair, hence the tight threshold.)
+  if (orthoError > 1e-10 || illConditioned)
   {
     solver.compute(a / scale);
     const Mat3 vecs2 = solver.eigenvectors();
     for (int i = 0; i < 3; ++i)
     {
       result.R.col(i) = vecs2.col(2 - i);
-      // Rayleigh quotient: accurate to the eigenvector error squared.
-      result.lambda[i] = result.R.col(i).dot(a * result.R.col(i));
+    }
+  }
+  // Rayleigh quotients: accurate to the eigenvector error squared, and exact inside a
+  // repeated eigenspace whatever basis the solver chose there.
+  for (int i = 0; i < 3; ++i)
+  {
+    result.lambda[i] = result.R.col(i).dot(a * result.R.col(i));
+  }
+  // Keep the documented descending order (quotients of a near-repeated pair may swap).
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (int i = 0; i + 1 < 3; ++i)
+    {
+      if (result.lambda[i] < result.lambda[i + 1])
+      {
+        std::swap(result.lambda[i], result.lambda[i + 1]);
+        result.R.col(i).swap(result.R.col(i + 1));
+      }
     }
   }
   return result;

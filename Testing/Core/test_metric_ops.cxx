@@ -1,0 +1,282 @@
+// Metric operators: interpolation, intersection, bounds, gradation.
+#include "metric/MetricBounds.h"
+#include "metric/MetricGradation.h"
+#include "metric/MetricIntersection.h"
+#include "metric/MetricInterpolation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace metricalign;
+
+namespace
+{
+
+Mat3 rotation(double angle, const Vec3& axis)
+{
+  return Eigen::AngleAxisd(angle, axis.normalized()).toRotationMatrix();
+}
+
+double maxRelativeDifference(const Metric& a, const Metric& b)
+{
+  double scale = 0.0;
+  double diff = 0.0;
+  for (int k = 0; k < 6; ++k)
+  {
+    scale = std::max(scale, std::abs(a[k]));
+    diff = std::max(diff, std::abs(a[k] - b[k]));
+  }
+  return diff / scale;
+}
+
+Vec3 randomDirection(std::mt19937& rng)
+{
+  std::normal_distribution<double> g(0.0, 1.0);
+  return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+/// A fixed family of SPD metrics covering isotropic, mildly and strongly anisotropic cases.
+std::vector<Metric> sampleMetrics()
+{
+  return { Metric::isotropic(0.1), Metric::isotropic(2.0),
+    Metric::fromSizes(Vec3(0.01, 0.1, 1.0), rotation(0.7, Vec3(1, 2, 3))),
+    Metric::fromSizes(Vec3(0.001, 0.1, 0.1), rotation(1.3, Vec3(0, 1, 1))),
+    Metric::fromSizes(Vec3(0.5, 0.5, 0.05), rotation(-0.4, Vec3(3, -1, 2))),
+    Metric::fromSizes(Vec3(1e-4, 1.0, 10.0), rotation(2.2, Vec3(1, 0, 0.2))) };
+}
+
+} // namespace
+
+// ---------------------------------------------------------------- interpolation
+
+TEST(MetricInterpolation, EqualMetricsAreReturnedForAnyWeights)
+{
+  for (const Metric& m : sampleMetrics())
+  {
+    const Metric inputs[4] = { m, m, m, m };
+    const double weights[4] = { 0.1, 3.0, 0.0, 7.5 };
+    const Metric r = interpolateLogEuclidean(inputs, weights, 4);
+    EXPECT_LT(maxRelativeDifference(r, m), 1e-14);
+    const Metric single = interpolateLogEuclidean(&m, weights + 1, 1);
+    EXPECT_LT(maxRelativeDifference(single, m), 1e-14);
+    // Through the log path too (no identical-input shortcut there).
+    const Metric logs[2] = { logOf(m), logOf(m) };
+    const double w2[2] = { 0.25, 0.75 };
+    EXPECT_LT(maxRelativeDifference(interpolateLogs(logs, w2, 2), m), 1e-9);
+  }
+}
+
+TEST(MetricInterpolation, CommutingMetricsMatchClosedForm)
+{
+  // Diagonal metrics commute: exp(sum w log) is the element-wise weighted geometric mean.
+  const Metric a(100.0, 4.0, 1e6, 0, 0, 0);
+  const Metric b(1.0, 25.0, 1e2, 0, 0, 0);
+  const Metric c(9.0, 1.0, 1e4, 0, 0, 0);
+  const Metric inputs[3] = { a, b, c };
+  const double weights[3] = { 2.0, 1.0, 1.0 }; // not normalised on purpose
+  const Metric r = interpolateLogEuclidean(inputs, weights, 3);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double expected = std::pow(a[k], 0.5) * std::pow(b[k], 0.25) * std::pow(c[k], 0.25);
+    EXPECT_NEAR(r[k], expected, 1e-12 * expected) << k;
+  }
+  for (int k = 3; k < 6; ++k)
+  {
+    EXPECT_NEAR(r[k], 0.0, 1e-12 * r[2]) << k;
+  }
+}
+
+TEST(MetricInterpolation, RotatedCommutingMetricsMatchClosedForm)
+{
+  const Mat3 R = rotation(0.9, Vec3(1, -2, 0.5));
+  const Metric a = Metric::fromEigen(Vec3(1e4, 10.0, 0.5), R);
+  const Metric b = Metric::fromEigen(Vec3(1.0, 1e3, 2.0), R);
+  const Metric inputs[2] = { a, b };
+  const double weights[2] = { 0.3, 0.7 };
+  const Metric r = interpolateLogEuclidean(inputs, weights, 2);
+  const Vec3 expected(std::pow(1e4, 0.3) * 1.0, std::pow(10.0, 0.3) * std::pow(1e3, 0.7),
+    std::pow(0.5, 0.3) * std::pow(2.0, 0.7));
+  EXPECT_LT(maxRelativeDifference(r, Metric::fromEigen(expected, R)), 1e-11);
+}
+
+TEST(MetricInterpolation, LogPathEqualsDirectPath)
+{
+  const std::vector<Metric> ms = sampleMetrics();
+  std::vector<Metric> logs;
+  for (const Metric& m : ms)
+  {
+    logs.push_back(logOf(m));
+  }
+  const double weights[6] = { 1, 2, 3, 4, 5, 6 };
+  const Metric direct = interpolateLogEuclidean(ms.data(), weights, 6);
+  const Metric viaLogs = interpolateLogs(logs.data(), weights, 6);
+  EXPECT_LT(maxRelativeDifference(direct, viaLogs), 1e-14);
+  // Determinant is the weighted geometric mean of the determinants.
+  double logDet = 0.0;
+  for (int i = 0; i < 6; ++i)
+  {
+    logDet += weights[i] / 21.0 * std::log(ms[i].determinant());
+  }
+  EXPECT_NEAR(std::log(direct.determinant()), logDet, 1e-8 * std::abs(logDet));
+}
+
+TEST(MetricInterpolation, DegenerateWeightsFallBackToEqualWeights)
+{
+  const Metric a = Metric::isotropic(1.0);
+  const Metric b = Metric::isotropic(0.25); // lambda 16
+  const Metric inputs[2] = { a, b };
+  const double zeros[2] = { 0.0, 0.0 };
+  const double nans[2] = { std::nan(""), 1.0 };
+  for (const double* w : { static_cast<const double*>(zeros), static_cast<const double*>(nans),
+         static_cast<const double*>(nullptr) })
+  {
+    const Metric r = interpolateLogEuclidean(inputs, w, 2);
+    EXPECT_NEAR(r[0], 4.0, 1e-13);
+    EXPECT_NEAR(r[3], 0.0, 1e-13);
+  }
+  EXPECT_EQ(interpolateLogEuclidean(inputs, nullptr, 0).m, Metric().m);
+}
+
+// ---------------------------------------------------------------- intersection
+
+TEST(MetricIntersection, ContainsBothUnitBalls)
+{
+  std::mt19937 rng(7);
+  const std::vector<Metric> ms = sampleMetrics();
+  for (const Metric& a : ms)
+  {
+    for (const Metric& b : ms)
+    {
+      const Metric m = intersect(a, b);
+      for (int k = 0; k < 200; ++k)
+      {
+        const Vec3 v = randomDirection(rng);
+        const double bound = std::max(a.lengthSquared(v), b.lengthSquared(v));
+        EXPECT_GE(m.lengthSquared(v), bound * (1.0 - 1e-9));
+      }
+      // Not bigger than needed: det M <= det A * det B / min(det) ... use the tight bound
+      // det(A ∩ B) <= det A * max eigenvalue ratio; simplest check: symmetric result.
+      EXPECT_LT(maxRelativeDifference(m, intersect(b, a)), 1e-9);
+    }
+  }
+}
+
+TEST(MetricIntersection, NestedMetricsGiveTheLarger)
+{
+  const Mat3 R = rotation(0.4, Vec3(2, 1, -1));
+  const Metric big = Metric::fromSizes(Vec3(0.01, 0.2, 0.5), R);
+  // Strictly inside `big`'s unit ball in every direction: smaller sizes, other frame.
+  const Metric small = Metric::fromSizes(Vec3(0.005, 0.05, 0.1), rotation(1.1, Vec3(0, 0, 1)) * R);
+  const Metric inner = intersect(big, small);
+  // `small` is not nested in general; build a truly nested pair: B = A + SPD.
+  const Metric nested = Metric::fromMatrix(big.matrix() + small.matrix());
+  EXPECT_LT(maxRelativeDifference(intersect(big, nested), nested), 1e-10);
+  EXPECT_LT(maxRelativeDifference(intersect(nested, big), nested), 1e-10);
+  const Metric iso = Metric::isotropic(1e-3); // inside everything above
+  EXPECT_LT(maxRelativeDifference(intersect(big, iso), iso), 1e-12);
+  EXPECT_LT(maxRelativeDifference(intersect(iso, big), iso), 1e-12);
+  EXPECT_LT(maxRelativeDifference(intersect(inner, big), inner), 1e-9);
+  EXPECT_EQ(intersect(big, big).m, big.m);
+}
+
+TEST(MetricIntersection, CommutingDiagonalIsElementwiseMax)
+{
+  const Metric a(100.0, 4.0, 1e6, 0, 0, 0);
+  const Metric b(1.0, 25.0, 1e2, 0, 0, 0);
+  const Metric m = intersect(a, b);
+  EXPECT_NEAR(m[0], 100.0, 1e-12 * 100.0);
+  EXPECT_NEAR(m[1], 25.0, 1e-12 * 25.0);
+  EXPECT_NEAR(m[2], 1e6, 1e-12 * 1e6);
+  for (int k = 3; k < 6; ++k)
+  {
+    EXPECT_NEAR(m[k], 0.0, 1e-10) << k;
+  }
+  // Same in a rotated common frame.
+  const Mat3 R = rotation(0.8, Vec3(1, 1, 1));
+  const Metric ra = Metric::fromEigen(Vec3(100.0, 4.0, 1e6), R);
+  const Metric rb = Metric::fromEigen(Vec3(1.0, 25.0, 1e2), R);
+  EXPECT_LT(maxRelativeDifference(intersect(ra, rb), Metric::fromEigen(Vec3(100.0, 25.0, 1e6), R)), 1e-10);
+}
+
+TEST(MetricIntersection, NearlyEqualMetricsAreRobust)
+{
+  const Metric a = Metric::fromSizes(Vec3(0.01, 0.1, 1.0), rotation(0.7, Vec3(1, 2, 3)));
+  Metric b = a;
+  b[3] *= 1.0 + 1e-13;
+  b[0] *= 1.0 - 1e-13;
+  const Metric m = intersect(a, b);
+  EXPECT_LT(maxRelativeDifference(m, a), 1e-10);
+  const Metric iso = Metric::isotropic(0.3);
+  Metric iso2 = iso;
+  iso2[1] *= 1.0 + 1e-14;
+  EXPECT_LT(maxRelativeDifference(intersect(iso, iso2), iso2), 1e-13);
+}
+
+TEST(MetricIntersection, MaxLengthRatio)
+{
+  const Metric a(4.0, 1.0, 1.0, 0, 0, 0);
+  const Metric b(1.0, 9.0, 2.0, 0, 0, 0);
+  EXPECT_NEAR(maxLengthRatioSquared(decompose(a), b), 9.0, 1e-12);
+  EXPECT_NEAR(maxLengthRatioSquared(decompose(b), a), 4.0, 1e-12);
+}
+
+// ---------------------------------------------------------------- bounds
+
+TEST(MetricBounds, ClampsSizes)
+{
+  const Mat3 R = rotation(0.5, Vec3(1, 0, 1));
+  const Metric m = Metric::fromSizes(Vec3(0.001, 0.5, 20.0), R);
+  MetricBounds b;
+  b.hMin = 0.01;
+  b.hMax = 2.0;
+  const MetricEigen e = decompose(applyBounds(m, b));
+  EXPECT_NEAR(e.sizes()[0], 0.01, 1e-12);
+  EXPECT_NEAR(e.sizes()[1], 0.5, 1e-10);
+  EXPECT_NEAR(e.sizes()[2], 2.0, 1e-9);
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(std::abs(e.R.col(i).dot(R.col(i))), 1.0, 1e-10) << i;
+  }
+  // Inside the bounds: unchanged, bit for bit.
+  EXPECT_EQ(applyBounds(Metric::isotropic(0.1), b).m, Metric::isotropic(0.1).m);
+}
+
+TEST(MetricBounds, ClampsAnisotropyKeepingTheSmallSize)
+{
+  const Mat3 R = rotation(1.2, Vec3(0, 1, 2));
+  const Metric m = Metric::fromSizes(Vec3(0.001, 0.05, 1.0), R);
+  MetricBounds b;
+  b.maxAnisotropy = 10.0;
+  const MetricEigen e = decompose(applyBounds(m, b));
+  EXPECT_NEAR(e.sizes()[0], 0.001, 1e-14);
+  EXPECT_NEAR(e.sizes()[1], 0.01, 1e-12);
+  EXPECT_NEAR(e.sizes()[2], 0.01, 1e-12);
+  EXPECT_NEAR(std::abs(e.R.col(0).dot(R.col(0))), 1.0, 1e-10);
+  EXPECT_NEAR(std::sqrt(e.lambda[0] / e.lambda[2]), 10.0, 1e-9);
+  // Size clamp first, then anisotropy.
+  b.hMin = 0.01;
+  const Vec3 h = decompose(applyBounds(m, b)).sizes();
+  EXPECT_NEAR(h[0], 0.01, 1e-14);
+  EXPECT_NEAR(h[1], 0.05, 1e-12);
+  EXPECT_NEAR(h[2], 0.1, 1e-11);
+  b.maxAnisotropy = 0.5; // treated as 1: isotropic at the smallest size
+  const Metric iso = applyBounds(m, b);
+  EXPECT_LT(maxRelativeDifference(iso, Metric::isotropic(0.01)), 1e-12);
+}
+
+TEST(MetricBounds, MeasureRange)
+{
+  const Metric ms[3] = { Metric::isotropic(0.2),
+    Metric::fromSizes(Vec3(0.01, 0.1, 0.5), rotation(0.3, Vec3(1, 1, 0))),
+    Metric::fromSizes(Vec3(0.1, 3.0, 3.0), Mat3::Identity()) };
+  const MetricRange r = measureRange(ms, 3);
+  EXPECT_NEAR(r.hMin, 0.01, 1e-13);
+  EXPECT_NEAR(r.hMax, 3.0, 1e-12);
+  EXPECT_NEAR(r.maxAnisotropy, 50.0, 1e-9);
+  const MetricRange empty = measureRange(nullptr, 0);
+  EXPECT_EQ(empty.hMin, 0.0);
+  EXPECT_EQ(empty.maxAnisotropy, 1.0);
+}
