@@ -1,0 +1,109 @@
+#include "quality/EdgeAlignment.h"
+
+#include <cmath>
+#include <limits>
+
+namespace metricalign
+{
+
+namespace
+{
+
+constexpr double kRadToDeg = 57.29577951308232;
+
+/// Angle between e and the eigenspace with squared projection `proj2`, complement `comp2`.
+double angleDeg(double proj2, double comp2)
+{
+  return std::atan2(std::sqrt(comp2), std::sqrt(proj2)) * kRadToDeg;
+}
+
+} // namespace
+
+LogFrame logFrame(const Metric& logTensor)
+{
+  const Mat3 a = logTensor.matrix();
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(a);
+  Mat3 vecs = solver.eigenvectors();
+  Vec3 ev = solver.eigenvalues();
+  // The closed form can lose orthonormality for nearly repeated eigenvalues.
+  if ((vecs.transpose() * vecs - Mat3::Identity()).cwiseAbs().maxCoeff() > 1e-8 ||
+    !std::isfinite(ev.sum()))
+  {
+    solver.compute(a);
+    vecs = solver.eigenvectors();
+    ev = solver.eigenvalues();
+  }
+  // Eigen sorts ascending; we store descending like MetricEigen.
+  LogFrame f;
+  for (int i = 0; i < 3; ++i)
+  {
+    f.mu[i] = ev[2 - i];
+    f.R.col(i) = vecs.col(2 - i);
+  }
+  return f;
+}
+
+Metric metricOf(const LogFrame& frame)
+{
+  return Metric::fromEigen(frame.mu.array().exp(), frame.R);
+}
+
+double alignmentAngleDeg(const LogFrame& frame, const Vec3& v, double tieRatio)
+{
+  const Vec3 w = frame.R.transpose() * v;
+  double e2[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    // (exp(mu/2) w)^2 = exp(mu) w^2
+    e2[i] = std::exp(frame.mu[i]) * w[i] * w[i];
+  }
+  const double norm2 = e2[0] + e2[1] + e2[2];
+  if (!(norm2 > 0.0) || !std::isfinite(norm2))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const double logTie = std::log(tieRatio);
+  const bool tie01 = frame.mu[0] - frame.mu[1] <= logTie;
+  const bool tie12 = frame.mu[1] - frame.mu[2] <= logTie;
+  if (tie01 && tie12)
+  {
+    return 0.0;
+  }
+  if (tie01)
+  {
+    const double plane = e2[0] + e2[1];
+    return plane >= e2[2] ? angleDeg(plane, e2[2]) : angleDeg(e2[2], plane);
+  }
+  if (tie12)
+  {
+    const double plane = e2[1] + e2[2];
+    return plane >= e2[0] ? angleDeg(plane, e2[0]) : angleDeg(e2[0], plane);
+  }
+  int best = 0;
+  for (int i = 1; i < 3; ++i)
+  {
+    if (e2[i] > e2[best])
+    {
+      best = i;
+    }
+  }
+  return angleDeg(e2[best], e2[(best + 1) % 3] + e2[(best + 2) % 3]);
+}
+
+double alignmentAngleDeg(const Metric& metric, const Vec3& v, double tieRatio)
+{
+  return alignmentAngleDeg(logFrame(logOf(metric)), v, tieRatio);
+}
+
+double edgeAlignmentDeg(const Metric& logA, const Metric& logB, const Vec3& v, double tieRatio)
+{
+  Metric mean;
+  for (int i = 0; i < 6; ++i)
+  {
+    mean[i] = 0.5 * (logA[i] + logB[i]);
+  }
+  return alignmentAngleDeg(logFrame(mean), v, tieRatio);
+}
+
+} // namespace metricalign
