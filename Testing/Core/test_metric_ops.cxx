@@ -280,3 +280,126 @@ TEST(MetricBounds, MeasureRange)
   EXPECT_EQ(empty.hMin, 0.0);
   EXPECT_EQ(empty.maxAnisotropy, 1.0);
 }
+
+// ---------------------------------------------------------------- gradation
+
+namespace
+{
+
+/// n^3 grid of the unit cube with its axis and face-diagonal edges.
+void makeGrid(int n, std::vector<Vec3>& points, std::vector<std::array<int, 2>>& edges)
+{
+  auto id = [n](int i, int j, int k) { return (k * n + j) * n + i; };
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+      {
+        points.emplace_back(i / double(n - 1), j / double(n - 1), k / double(n - 1));
+        if (i + 1 < n) edges.push_back({ id(i, j, k), id(i + 1, j, k) });
+        if (j + 1 < n) edges.push_back({ id(i, j, k), id(i, j + 1, k) });
+        if (k + 1 < n) edges.push_back({ id(i, j, k), id(i, j, k + 1) });
+        if (i + 1 < n && j + 1 < n) edges.push_back({ id(i, j, k), id(i + 1, j + 1, k) });
+        if (j + 1 < n && k + 1 < n) edges.push_back({ id(i, j, k), id(i, j + 1, k + 1) });
+      }
+}
+
+} // namespace
+
+TEST(MetricGradation, UniformFieldIsUnchanged)
+{
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 2>> edges;
+  makeGrid(5, points, edges);
+  const Metric m = Metric::fromSizes(Vec3(0.01, 0.1, 0.3), rotation(0.3, Vec3(1, 2, 0)));
+  std::vector<Metric> metrics(points.size(), m);
+  const GradationResult r = applyGradation(metrics, points, edges, 1.3);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_EQ(r.modifiedPoints, 0u);
+  for (const Metric& x : metrics)
+  {
+    EXPECT_EQ(x.m, m.m);
+  }
+}
+
+TEST(MetricGradation, IsotropicChainGrowsLinearly)
+{
+  // Isotropic law: h(q) = h(p) + |pq| ln(beta), so h_k = h_0 + k dx ln(beta) along a chain.
+  const int n = 21;
+  const double dx = 0.05;
+  const double beta = 1.5;
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 2>> edges;
+  std::vector<Metric> metrics;
+  for (int i = 0; i < n; ++i)
+  {
+    points.emplace_back(i * dx, 0.0, 0.0);
+    metrics.push_back(Metric::isotropic(i == 10 ? 0.001 : 1.0));
+    if (i + 1 < n) edges.push_back({ i, i + 1 });
+  }
+  const GradationResult r = applyGradation(metrics, points, edges, beta);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.modifiedPoints, 20u);
+  for (int i = 0; i < n; ++i)
+  {
+    const double expected = std::min(1.0, 0.001 + std::abs(i - 10) * dx * std::log(beta));
+    const Vec3 h = decompose(metrics[i]).sizes();
+    EXPECT_NEAR(h[0], expected, 1e-12) << i;
+    EXPECT_NEAR(h[2], expected, 1e-12) << i;
+  }
+}
+
+TEST(MetricGradation, BoundsGrowthAlongEveryEdge)
+{
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 2>> edges;
+  makeGrid(7, points, edges);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> logSize(std::log(0.005), std::log(0.5));
+  std::vector<Metric> metrics;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Vec3 h(std::exp(logSize(rng)), std::exp(logSize(rng)), std::exp(logSize(rng)));
+    const Vec3 axis = randomDirection(rng);
+    metrics.push_back(Metric::fromSizes(h, rotation(logSize(rng), axis)));
+  }
+  const std::vector<Metric> before = metrics;
+  const double beta = 1.3;
+  const GradationResult r = applyGradation(metrics, points, edges, beta);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.modifiedPoints, 0u);
+  const double tol = std::pow(1.0 + kGradationTolerance, -2) * (1.0 - 1e-9);
+  for (const auto& e : edges)
+  {
+    for (int side = 0; side < 2; ++side)
+    {
+      const int p = e[side];
+      const int q = e[1 - side];
+      const double eta = 1.0 + metrics[p].length(points[q] - points[p]) * std::log(beta);
+      for (int k = 0; k < 20; ++k)
+      {
+        const Vec3 v = randomDirection(rng);
+        EXPECT_GE(metrics[q].lengthSquared(v), tol * metrics[p].lengthSquared(v) / (eta * eta));
+      }
+    }
+  }
+  // Gradation only shrinks: every new unit ball lies inside the old one.
+  for (std::size_t i = 0; i < metrics.size(); ++i)
+  {
+    for (int k = 0; k < 20; ++k)
+    {
+      const Vec3 v = randomDirection(rng);
+      EXPECT_GE(metrics[i].lengthSquared(v), before[i].lengthSquared(v) * (1.0 - 1e-9));
+    }
+  }
+}
+
+TEST(MetricGradation, RejectsBadInput)
+{
+  std::vector<Metric> metrics(2);
+  std::vector<Vec3> points{ Vec3(0, 0, 0), Vec3(1, 0, 0) };
+  EXPECT_THROW(applyGradation(metrics, points, { { 0, 2 } }, 1.3), std::invalid_argument);
+  EXPECT_THROW(applyGradation(metrics, points, { { 0, 1 } }, 0.9), std::invalid_argument);
+  points.pop_back();
+  EXPECT_THROW(applyGradation(metrics, points, {}, 1.3), std::invalid_argument);
+}
