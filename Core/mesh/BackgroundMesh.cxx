@@ -1,0 +1,372 @@
+#include "mesh/BackgroundMesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace metricalign
+{
+
+namespace
+{
+
+constexpr double kBaryTolerance = 1e-12;
+constexpr int kWalkStepCap = 64;
+
+double minOf(const std::array<double, 4>& b)
+{
+  return std::min(std::min(b[0], b[1]), std::min(b[2], b[3]));
+}
+
+/// Closest point to p on triangle (a, b, c), as weights (wa, wb, wc) of the vertices
+/// (Voronoi-region classification of p against the triangle's vertices and edges).
+std::array<double, 3> closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 ab = b - a;
+  const Vec3 ac = c - a;
+  const Vec3 ap = p - a;
+  const double d1 = ab.dot(ap);
+  const double d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return { { 1, 0, 0 } };
+  }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp);
+  const double d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return { { 0, 1, 0 } };
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    const double t = d1 / (d1 - d3);
+    return { { 1 - t, t, 0 } };
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp);
+  const double d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return { { 0, 0, 1 } };
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    const double t = d2 / (d2 - d6);
+    return { { 1 - t, 0, t } };
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    const double t = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+    return { { 0, 1 - t, t } };
+  }
+  const double denom = va + vb + vc;
+  if (!(std::abs(denom) > 0))
+  {
+    return { { 1, 0, 0 } }; // degenerate triangle
+  }
+  const double v = vb / denom;
+  const double w = vc / denom;
+  return { { 1 - v - w, v, w } };
+}
+
+} // namespace
+
+BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
+  : mesh_(std::move(mesh))
+  , metrics_(std::move(pointMetrics))
+{
+  if (metrics_.size() != mesh_.points.size())
+  {
+    throw std::invalid_argument("BackgroundMesh: one metric per point is required");
+  }
+  const int numPoints = static_cast<int>(mesh_.points.size());
+  for (const auto& t : mesh_.tets)
+  {
+    for (int v : t)
+    {
+      if (v < 0 || v >= numPoints)
+      {
+        throw std::invalid_argument("BackgroundMesh: tet vertex id out of range");
+      }
+    }
+  }
+  logs_.resize(metrics_.size());
+  for (std::size_t i = 0; i < metrics_.size(); ++i)
+  {
+    logs_[i] = logOf(metrics_[i]).m;
+  }
+  for (const Vec3& p : mesh_.points)
+  {
+    bounds_.extend(p);
+  }
+  diagonal_ = mesh_.points.empty() ? 0.0 : bounds_.diagonal().norm();
+  neighbours_ = buildFaceAdjacency(mesh_);
+
+  // Boxes slightly inflated so points on a face are inside the box of both of its tets.
+  const Vec3 pad = Vec3::Constant(1e-10 * diagonal_);
+  std::vector<Box3> boxes(mesh_.tets.size());
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    Box3 box;
+    for (int v : mesh_.tets[t])
+    {
+      box.extend(mesh_.points[static_cast<std::size_t>(v)]);
+    }
+    boxes[t] = Box3(box.min() - pad, box.max() + pad);
+  }
+  tetTree_ = BoxTree(boxes);
+
+  boxes.clear();
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (neighbours_[t][static_cast<std::size_t>(i)] < 0)
+      {
+        boundary_.push_back({ { static_cast<int>(t), i } });
+        Box3 box;
+        for (int v : tetFace(mesh_.tets[t], i))
+        {
+          box.extend(mesh_.points[static_cast<std::size_t>(v)]);
+        }
+        boxes.push_back(box);
+      }
+    }
+  }
+  boundaryTree_ = BoxTree(boxes);
+  buildSeedGrid();
+}
+
+void BackgroundMesh::buildSeedGrid()
+{
+  if (mesh_.tets.empty())
+  {
+    return;
+  }
+  // About 4 tets per grid cell, cells roughly cubic.
+  const Vec3 extent = bounds_.diagonal().cwiseMax(Vec3::Constant(1e-12 * diagonal_ + 1e-300));
+  const double targetCells = std::max(1.0, static_cast<double>(mesh_.tets.size()) / 4.0);
+  const double cellSize = std::cbrt(extent.prod() / targetCells);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double n = std::ceil(extent[a] / std::max(cellSize, 1e-300));
+    gridSize_[static_cast<std::size_t>(a)] = static_cast<int>(std::clamp(n, 1.0, 512.0));
+    gridScale_[a] = gridSize_[static_cast<std::size_t>(a)] / extent[a];
+  }
+  const std::size_t numCells = static_cast<std::size_t>(gridSize_[0]) *
+    static_cast<std::size_t>(gridSize_[1]) * static_cast<std::size_t>(gridSize_[2]);
+  seeds_.assign(numCells, -1);
+  std::vector<double> best(numCells, std::numeric_limits<double>::infinity());
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    Vec3 c = Vec3::Zero();
+    for (int v : mesh_.tets[t])
+    {
+      c += 0.25 * mesh_.points[static_cast<std::size_t>(v)];
+    }
+    std::size_t cell = 0;
+    double d2 = 0;
+    for (int a = 2; a >= 0; --a)
+    {
+      const double x = (c[a] - bounds_.min()[a]) * gridScale_[a];
+      const int i = std::clamp(static_cast<int>(x), 0, gridSize_[static_cast<std::size_t>(a)] - 1);
+      cell = cell * static_cast<std::size_t>(gridSize_[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(i);
+      const double off = (x - (i + 0.5)) / gridScale_[a];
+      d2 += off * off;
+    }
+    if (d2 < best[cell])
+    {
+      best[cell] = d2;
+      seeds_[cell] = static_cast<int>(t);
+    }
+  }
+}
+
+int BackgroundMesh::seedTet(const Vec3& p) const
+{
+  if (seeds_.empty())
+  {
+    return -1;
+  }
+  std::size_t cell = 0;
+  for (int a = 2; a >= 0; --a)
+  {
+    const double x = (p[a] - bounds_.min()[a]) * gridScale_[a];
+    const int n = gridSize_[static_cast<std::size_t>(a)];
+    const int i = x < 0 ? 0 : (x >= n ? n - 1 : static_cast<int>(x));
+    cell = cell * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
+  }
+  return seeds_[cell];
+}
+
+bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const
+{
+  const auto& tet = mesh_.tets[static_cast<std::size_t>(t)];
+  const Vec3& p0 = mesh_.points[static_cast<std::size_t>(tet[0])];
+  const Vec3 e1 = mesh_.points[static_cast<std::size_t>(tet[1])] - p0;
+  const Vec3 e2 = mesh_.points[static_cast<std::size_t>(tet[2])] - p0;
+  const Vec3 e3 = mesh_.points[static_cast<std::size_t>(tet[3])] - p0;
+  const Vec3 q = p - p0;
+  const Vec3 c23 = e2.cross(e3);
+  const double volume = e1.dot(c23);
+  if (!(std::abs(volume) > 0) || !std::isfinite(volume))
+  {
+    return false;
+  }
+  const double inv = 1.0 / volume;
+  bary[1] = q.dot(c23) * inv;
+  bary[2] = q.dot(e3.cross(e1)) * inv;
+  bary[3] = q.dot(e1.cross(e2)) * inv;
+  bary[0] = 1.0 - bary[1] - bary[2] - bary[3];
+  return true;
+}
+
+int BackgroundMesh::walk(const Vec3& p, int start, std::array<double, 4>& bary) const
+{
+  int t = start;
+  for (int step = 0; step < kWalkStepCap; ++step)
+  {
+    if (!barycentric(t, p, bary))
+    {
+      return -1;
+    }
+    // Leave through the face whose opposite vertex has the most negative weight.
+    int exit = 0;
+    for (int i = 1; i < 4; ++i)
+    {
+      exit = bary[static_cast<std::size_t>(i)] < bary[static_cast<std::size_t>(exit)] ? i : exit;
+    }
+    if (bary[static_cast<std::size_t>(exit)] >= -kBaryTolerance)
+    {
+      return t;
+    }
+    t = neighbours_[static_cast<std::size_t>(t)][static_cast<std::size_t>(exit)];
+    if (t < 0)
+    {
+      return -1; // outside, or a non-convex domain: the tree decides
+    }
+  }
+  return -1;
+}
+
+int BackgroundMesh::searchTree(const Vec3& p, std::array<double, 4>& bary) const
+{
+  int found = -1;
+  double bestMin = -std::numeric_limits<double>::infinity();
+  std::array<double, 4> b{};
+  tetTree_.visitContaining(p, [&](int t) {
+    if (!barycentric(t, p, b))
+    {
+      return true;
+    }
+    const double m = minOf(b);
+    if (m > bestMin)
+    {
+      bestMin = m;
+      found = t;
+      bary = b;
+    }
+    return m < -kBaryTolerance;
+  });
+  return bestMin >= -kBaryTolerance ? found : -1;
+}
+
+PointLocation BackgroundMesh::nearestBoundary(const Vec3& p) const
+{
+  PointLocation loc;
+  const auto faceVertices = [&](int face, std::array<Vec3, 3>& v) {
+    const auto& side = boundary_[static_cast<std::size_t>(face)];
+    const auto ids = tetFace(mesh_.tets[static_cast<std::size_t>(side[0])], side[1]);
+    for (int k = 0; k < 3; ++k)
+    {
+      v[static_cast<std::size_t>(k)] = mesh_.points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])];
+    }
+  };
+  const auto [face, d2] = boundaryTree_.nearest(p, [&](int f) {
+    std::array<Vec3, 3> v;
+    faceVertices(f, v);
+    const auto w = closestOnTriangle(p, v[0], v[1], v[2]);
+    return (w[0] * v[0] + w[1] * v[1] + w[2] * v[2] - p).squaredNorm();
+  });
+  if (face < 0)
+  {
+    return loc;
+  }
+  std::array<Vec3, 3> v;
+  faceVertices(face, v);
+  const auto w = closestOnTriangle(p, v[0], v[1], v[2]);
+  const auto& side = boundary_[static_cast<std::size_t>(face)];
+  loc.tet = side[0];
+  loc.bary = { { 0, 0, 0, 0 } };
+  const auto& local = kTetFaceVertices[static_cast<std::size_t>(side[1])];
+  for (int k = 0; k < 3; ++k)
+  {
+    loc.bary[static_cast<std::size_t>(local[static_cast<std::size_t>(k)])] = w[static_cast<std::size_t>(k)];
+  }
+  loc.distance = std::sqrt(d2);
+  return loc;
+}
+
+PointLocation BackgroundMesh::locate(const Vec3& p, int* hint, double snapTolerance) const
+{
+  PointLocation loc;
+  if (mesh_.tets.empty())
+  {
+    return loc;
+  }
+  const int numTets = static_cast<int>(mesh_.tets.size());
+  int start = hint && *hint >= 0 && *hint < numTets ? *hint : seedTet(p);
+  int t = start >= 0 ? walk(p, start, loc.bary) : -1;
+  if (t < 0)
+  {
+    t = searchTree(p, loc.bary);
+  }
+  if (t >= 0)
+  {
+    loc.tet = t;
+    loc.inside = true;
+  }
+  else
+  {
+    loc = nearestBoundary(p);
+    const double tolerance = snapTolerance < 0 ? 1e-6 * diagonal_ : snapTolerance;
+    loc.snapped = loc.tet >= 0 && loc.distance <= tolerance;
+  }
+  if (hint && loc.tet >= 0)
+  {
+    *hint = loc.tet;
+  }
+  return loc;
+}
+
+Metric BackgroundMesh::metricAt(const PointLocation& loc) const
+{
+  if (loc.tet < 0 || loc.tet >= static_cast<int>(mesh_.tets.size()))
+  {
+    return Metric();
+  }
+  const auto& tet = mesh_.tets[static_cast<std::size_t>(loc.tet)];
+  Metric sum(0, 0, 0, 0, 0, 0);
+  for (int i = 0; i < 4; ++i)
+  {
+    const auto& l = logs_[static_cast<std::size_t>(tet[static_cast<std::size_t>(i)])];
+    const double w = loc.bary[static_cast<std::size_t>(i)];
+    for (int k = 0; k < 6; ++k)
+    {
+      sum[k] += w * l[static_cast<std::size_t>(k)];
+    }
+  }
+  return expOf(sum);
+}
+
+Metric BackgroundMesh::evaluate(const Vec3& p, int* hint) const
+{
+  return metricAt(locate(p, hint));
+}
+
+} // namespace metricalign

@@ -1,0 +1,87 @@
+/// \file BackgroundMesh.h
+/// \brief Metric field given at the points of a tetrahedral mesh: point location and
+/// log-Euclidean interpolation.
+///
+/// Interpolation at p in tet (v0..v3) with barycentric weights b_i (sum 1):
+///   M(p) = exp( sum_i b_i log M_{v_i} )
+/// (logs cached per point at construction). Location: a visibility walk through face adjacency
+/// from the caller's hint tet, else from a seed tet of a uniform grid cell; when the walk
+/// leaves the domain, cycles or exceeds its step cap, a bounding-box tree over the tets
+/// is queried. Points outside the mesh get the nearest point of the boundary surface.
+/// All queries are const and thread-safe.
+#pragma once
+
+#include "mesh/BoxTree.h"
+#include "mesh/TetMesh.h"
+#include "metric/MetricField.h"
+
+#include <array>
+#include <vector>
+
+namespace metricalign
+{
+
+/// \brief Where a point is in a background mesh.
+struct PointLocation
+{
+  int tet = -1;                ///< containing tet; for outside points the tet owning the nearest boundary face
+  std::array<double, 4> bary{}; ///< weights of tet's vertices (of p, or of the nearest boundary point)
+  bool inside = false;          ///< p is in the mesh (within a barycentric tolerance of 1e-12)
+  bool snapped = false;         ///< p is outside but within the snap tolerance of the boundary
+  double distance = 0;          ///< distance to the domain, 0 if inside
+};
+
+/// \brief Metric field interpolated on a tetrahedral background mesh.
+class BackgroundMesh final : public MetricField
+{
+public:
+  /// pointMetrics has one metric per mesh point (throws std::invalid_argument otherwise).
+  /// Precomputes log M per point, face adjacency, boundary faces, the seed grid and the trees.
+  BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics);
+
+  /// Locates p. hint (in/out, may be nullptr): start tet of the walk, set to the found tet.
+  /// snapTolerance < 0 means 1e-6 times the bounding-box diagonal of the mesh.
+  /// Outside points: tet/bary describe the nearest boundary point, distance its distance;
+  /// snapped tells whether that distance is within the tolerance.
+  PointLocation locate(const Vec3& p, int* hint = nullptr, double snapTolerance = -1) const;
+
+  /// Log-Euclidean interpolation at p. Outside the mesh (snapped or far) the metric of the
+  /// nearest boundary point is returned. An empty mesh gives the identity metric.
+  Metric evaluate(const Vec3& p, int* hint) const override;
+
+  /// Interpolated metric at a location from locate() (identity metric when loc.tet < 0).
+  Metric metricAt(const PointLocation& loc) const;
+
+  const TetMesh& mesh() const { return mesh_; }
+  const std::vector<Metric>& pointMetrics() const { return metrics_; }
+  const std::vector<std::array<int, 4>>& neighbours() const { return neighbours_; }
+  /// Diagonal of the bounding box of the mesh points.
+  double diagonal() const { return diagonal_; }
+
+  /// Barycentric coordinates of p in tet t; false for a zero-volume tet.
+  bool barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const;
+
+private:
+  int walk(const Vec3& p, int start, std::array<double, 4>& bary) const;
+  int searchTree(const Vec3& p, std::array<double, 4>& bary) const;
+  PointLocation nearestBoundary(const Vec3& p) const;
+  int seedTet(const Vec3& p) const;
+  void buildSeedGrid();
+
+  TetMesh mesh_;
+  std::vector<Metric> metrics_;
+  std::vector<std::array<double, 6>> logs_;
+  std::vector<std::array<int, 4>> neighbours_;
+  /// Boundary faces as (tet, local face).
+  std::vector<std::array<int, 2>> boundary_;
+  BoxTree tetTree_;
+  BoxTree boundaryTree_;
+  Box3 bounds_;
+  double diagonal_ = 0;
+  /// Uniform grid over bounds_: one tet whose centroid is near each cell's centre, or -1.
+  std::array<int, 3> gridSize_{ { 1, 1, 1 } };
+  Vec3 gridScale_ = Vec3::Zero();
+  std::vector<int> seeds_;
+};
+
+} // namespace metricalign
