@@ -11,8 +11,16 @@ namespace metricalign
 namespace
 {
 
-void checkIndices(const std::array<int, 4>* tets, std::size_t numTets, std::size_t numPoints)
+/// Local edge id of the vertex pair (i, j), i != j.
+constexpr int kEdgeOfPair[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
+  { 2, 4, 5, -1 } };
+
+void checkInput(const std::array<int, 4>* tets, std::size_t numTets, std::size_t numPoints)
 {
+  if (numTets > 0x3fffffffu || numPoints > 0x7fffffffu)
+  {
+    throw std::invalid_argument("extractEdges: mesh too large for 32-bit incidence ids");
+  }
   for (std::size_t t = 0; t < numTets; ++t)
   {
     for (int v : tets[t])
@@ -27,74 +35,99 @@ void checkIndices(const std::array<int, 4>* tets, std::size_t numTets, std::size
   }
 }
 
-} // namespace
-
-MeshEdges extractEdges(const std::array<int, 4>* tets, std::size_t numTets, std::size_t numPoints)
+/// Vertex -> incident (tet * 4 + local index), in CSR form, tets in ascending order.
+struct VertexTets
 {
-  checkIndices(tets, numTets, numPoints);
-  if (numTets > 0x7fffffffu / 6 || numPoints > 0x7fffffffu)
-  {
-    throw std::invalid_argument("extractEdges: mesh too large for 32-bit edge slots");
-  }
-  const std::size_t numSlots = 6 * numTets;
-  // Bucket every tet edge slot (t*6 + local) under its smaller vertex: a CSR adjacency.
-  std::vector<std::uint32_t> start(numPoints + 1, 0);
+  std::vector<std::uint32_t> start;
+  std::vector<std::uint32_t> corner;
+};
+
+VertexTets vertexTets(const std::array<int, 4>* tets, std::size_t numTets, std::size_t numPoints)
+{
+  VertexTets vt;
+  vt.start.assign(numPoints + 1, 0);
   for (std::size_t t = 0; t < numTets; ++t)
   {
-    for (const auto& lv : kTetEdgeVertices)
+    for (int v : tets[t])
     {
-      ++start[std::min(tets[t][lv[0]], tets[t][lv[1]]) + 1];
+      ++vt.start[v + 1];
     }
   }
   for (std::size_t i = 0; i < numPoints; ++i)
   {
-    start[i + 1] += start[i];
+    vt.start[i + 1] += vt.start[i];
   }
-  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-  std::vector<int> other(numSlots);
-  std::vector<std::uint32_t> slotOf(numSlots);
+  vt.corner.resize(4 * numTets);
+  std::vector<std::uint32_t> fill(vt.start.begin(), vt.start.end() - 1);
   for (std::size_t t = 0; t < numTets; ++t)
   {
-    for (int e = 0; e < 6; ++e)
+    for (int i = 0; i < 4; ++i)
     {
-      const int a = tets[t][kTetEdgeVertices[e][0]];
-      const int b = tets[t][kTetEdgeVertices[e][1]];
-      const std::uint32_t pos = fill[std::min(a, b)]++;
-      other[pos] = std::max(a, b);
-      slotOf[pos] = static_cast<std::uint32_t>(6 * t + e);
+      vt.corner[fill[tets[t][i]]++] = static_cast<std::uint32_t>(4 * t + i);
     }
   }
+  return vt;
+}
 
+} // namespace
+
+MeshEdges extractEdges(const std::array<int, 4>* tets, std::size_t numTets, std::size_t numPoints)
+{
+  checkInput(tets, numTets, numPoints);
+  const VertexTets vt = vertexTets(tets, numTets, numPoints);
   MeshEdges result;
-  result.edges.reserve(numSlots / 4 + 16);
+  result.edges.reserve(numTets + numTets / 2 + 16);
   result.tetEdges.resize(numTets);
-  // Per lower vertex: its few distinct upper neighbours, sorted, numbered in that order.
-  // `stamp`/`idOf` are indexed by the upper vertex and reset lazily through the stamp.
+  // Each edge is owned by its smaller vertex a: collect a's distinct larger neighbours, number
+  // them in ascending order (lexicographic edge order), then fill the owned tet edge slots.
+  // `stamp`/`idOf` are indexed by the neighbour and reset lazily through the stamp.
   std::vector<int> stamp(numPoints, -1);
   std::vector<int> idOf(numPoints, -1);
   std::vector<int> distinct;
-  for (std::size_t a = 0; a < numPoints; ++a)
+  for (std::size_t av = 0; av < numPoints; ++av)
   {
+    const int a = static_cast<int>(av);
     distinct.clear();
-    for (std::uint32_t pos = start[a]; pos < start[a + 1]; ++pos)
+    for (std::uint32_t pos = vt.start[av]; pos < vt.start[av + 1]; ++pos)
     {
-      const int b = other[pos];
-      if (stamp[b] != static_cast<int>(a))
+      for (int b : tets[vt.corner[pos] / 4])
       {
-        stamp[b] = static_cast<int>(a);
-        distinct.push_back(b);
+        if (b > a && stamp[b] != a)
+        {
+          stamp[b] = a;
+          distinct.push_back(b);
+        }
       }
     }
     std::sort(distinct.begin(), distinct.end());
     for (int b : distinct)
     {
       idOf[b] = static_cast<int>(result.edges.size());
-      result.edges.push_back({ { static_cast<int>(a), b } });
+      result.edges.push_back({ { a, b } });
     }
-    for (std::uint32_t pos = start[a]; pos < start[a + 1]; ++pos)
+    for (std::uint32_t pos = vt.start[av]; pos < vt.start[av + 1]; ++pos)
     {
-      const std::uint32_t slot = slotOf[pos];
-      result.tetEdges[slot / 6][slot % 6] = idOf[other[pos]];
+      const std::uint32_t t = vt.corner[pos] / 4;
+      const int i = static_cast<int>(vt.corner[pos] % 4);
+      for (int j = 0; j < 4; ++j)
+      {
+        const int b = tets[t][j];
+        if (b > a)
+        {
+          result.tetEdges[t][kEdgeOfPair[i][j]] = idOf[b];
+        }
+        else if (b == a && j != i)
+        {
+          // Repeated vertex: a degenerate edge (a, a), numbered once per vertex.
+          if (stamp[a] != -2 - a)
+          {
+            stamp[a] = -2 - a;
+            idOf[a] = static_cast<int>(result.edges.size());
+            result.edges.push_back({ { a, a } });
+          }
+          result.tetEdges[t][kEdgeOfPair[i][j]] = idOf[a];
+        }
+      }
     }
   }
   return result;

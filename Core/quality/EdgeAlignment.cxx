@@ -1,5 +1,8 @@
 #include "quality/EdgeAlignment.h"
 
+#include "quality/SymmetricSpectrum.h"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -91,6 +94,60 @@ double alignmentAngleDeg(const LogFrame& frame, const Vec3& v, double tieRatio)
   return angleDeg(e2[best], e2[(best + 1) % 3] + e2[(best + 2) % 3]);
 }
 
+double alignmentAngleDegFromLog(const Metric& logTensor, const Vec3& v, double tieRatio)
+{
+  const ShiftedSpectrum sp = shiftedSpectrum(logTensor);
+  const Vec3& mu = sp.mu;
+  const Vec3 s = sp.forms(v);
+  if (!(s[0] > 0.0) || !std::isfinite(s[0] + s[1] + s[2]))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const double logTie = std::log(tieRatio);
+  const bool tie01 = mu[0] - mu[1] <= logTie;
+  const bool tie12 = mu[1] - mu[2] <= logTie;
+  if (tie01 && tie12)
+  {
+    return 0.0;
+  }
+  // (r_i.v)^2 for a simple eigenvalue mu_i.
+  const auto projection = [&](int i) {
+    const int j = (i + 1) % 3;
+    const int k = (i + 2) % 3;
+    const double q = (s[2] - (mu[j] + mu[k]) * s[1] + mu[j] * mu[k] * s[0]) /
+      ((mu[i] - mu[j]) * (mu[i] - mu[k]));
+    return std::clamp(q, 0.0, s[0]);
+  };
+  if (tie01 || tie12)
+  {
+    // Axis a alone; plane {p, p'} holds the two tied eigenvalues (p the smaller index).
+    const int a = tie01 ? 2 : 0;
+    const int p = tie01 ? 0 : 1;
+    const double qa = projection(a);
+    const double axis = std::exp(mu[a]) * qa;
+    // On the plane, exp is the linear interpolant through (mu_p, mu_p+1):
+    // |P e|^2 = e^mu_q (s0 - qa) + e[mu_p, mu_q] (v.B(I - P_a)v - mu_q (s0 - qa)), q = p + 1.
+    const double rest = s[0] - qa;
+    const double plane = std::max(0.0, std::exp(mu[p + 1]) * rest +
+        expDividedDifference(mu[p], mu[p + 1]) * (s[1] - mu[a] * qa - mu[p + 1] * rest));
+    return plane >= axis ? angleDeg(plane, axis) : angleDeg(axis, plane);
+  }
+  double e2[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    e2[i] = std::exp(mu[i]) * projection(i);
+  }
+  int best = 0;
+  for (int i = 1; i < 3; ++i)
+  {
+    if (e2[i] > e2[best])
+    {
+      best = i;
+    }
+  }
+  return angleDeg(e2[best], e2[(best + 1) % 3] + e2[(best + 2) % 3]);
+}
+
 double alignmentAngleDeg(const Metric& metric, const Vec3& v, double tieRatio)
 {
   return alignmentAngleDeg(logFrame(logOf(metric)), v, tieRatio);
@@ -103,7 +160,7 @@ double edgeAlignmentDeg(const Metric& logA, const Metric& logB, const Vec3& v, d
   {
     mean[i] = 0.5 * (logA[i] + logB[i]);
   }
-  return alignmentAngleDeg(logFrame(mean), v, tieRatio);
+  return alignmentAngleDegFromLog(mean, v, tieRatio);
 }
 
 } // namespace metricalign

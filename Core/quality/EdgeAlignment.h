@@ -39,11 +39,16 @@ Metric metricOf(const LogFrame& frame);
 /// Alignment angle (degrees) of v with the frame; see the file comment.
 double alignmentAngleDeg(const LogFrame& frame, const Vec3& v, double tieRatio = 1.01);
 
+/// Same angle for the metric exp(logTensor), computed from eigenvalues and spectral projections
+/// only (SymmetricSpectrum.h): several times cheaper than logFrame() + alignmentAngleDeg(),
+/// equal up to round-off (~1e-5 deg near 0 for eigenvalue ratios of 1e4).
+double alignmentAngleDegFromLog(const Metric& logTensor, const Vec3& v, double tieRatio = 1.01);
+
 /// Alignment angle (degrees) of v in a constant metric.
 double alignmentAngleDeg(const Metric& metric, const Vec3& v, double tieRatio = 1.01);
 
 /// Alignment angle (degrees) of the edge v = b - a with the log-Euclidean mean of the end
-/// metrics, given by their logarithms (logOf(M_a), logOf(M_b)).
+/// metrics, given by their logarithms (logOf(M_a), logOf(M_b)). Uses the fast path.
 double edgeAlignmentDeg(const Metric& logA, const Metric& logB, const Vec3& v, double tieRatio = 1.01);
 
 } // namespace metricalign

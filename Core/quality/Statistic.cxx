@@ -1,11 +1,38 @@
 #include "quality/Statistic.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace metricalign
 {
+
+namespace
+{
+
+constexpr int kBucketBits = 16;
+constexpr std::size_t kNumBuckets = std::size_t(1) << kBucketBits;
+constexpr int kNumPercentiles = 5;
+constexpr double kPercentiles[kNumPercentiles] = { 5, 25, 50, 75, 95 };
+
+/// Monotone map of doubles to unsigned integers (IEEE order), so buckets of the top bits
+/// partition the values in order.
+std::uint64_t orderedKey(double v)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  return (bits >> 63) ? ~bits : bits | (std::uint64_t(1) << 63);
+}
+
+std::size_t bucketOf(double v)
+{
+  return static_cast<std::size_t>(orderedKey(v) >> (64 - kBucketBits));
+}
+
+} // namespace
 
 std::size_t nearestRank(double percent, std::size_t n)
 {
@@ -17,47 +44,89 @@ Statistic computeStatistic(const std::vector<double>& values)
 {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Statistic s{ nan, nan, nan, nan, nan, nan, nan, nan, 0 };
-  std::vector<double> x;
-  x.reserve(values.size());
+  // Pass 1: moments and a histogram of the top key bits (a one-level radix select).
+  std::vector<std::uint32_t> bucketCount(kNumBuckets, 0);
   double sum = 0.0;
+  double lo = std::numeric_limits<double>::infinity();
+  double hi = -lo;
+  std::size_t n = 0;
   for (double v : values)
   {
     if (std::isfinite(v))
     {
-      x.push_back(v);
       sum += v;
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+      ++bucketCount[bucketOf(v)];
+      ++n;
     }
   }
-  const std::size_t n = x.size();
   s.count = n;
   if (n == 0)
   {
     return s;
   }
   s.mean = sum / static_cast<double>(n);
-  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-  s.min = *lo;
-  s.max = *hi;
-  // Select the ranks from the median outwards: each selection only needs to look at the
-  // part left unsorted by the previous one.
-  const std::size_t k05 = nearestRank(5, n) - 1;
-  const std::size_t k25 = nearestRank(25, n) - 1;
-  const std::size_t k50 = nearestRank(50, n) - 1;
-  const std::size_t k75 = nearestRank(75, n) - 1;
-  const std::size_t k95 = nearestRank(95, n) - 1;
-  const auto at = [&x](std::size_t k) { return x.begin() + static_cast<std::ptrdiff_t>(k); };
-  const auto select = [&](std::size_t lo, std::size_t k, std::size_t hi) {
-    if (k >= lo && k < hi)
+  s.min = lo;
+  s.max = hi;
+
+  // Bucket and in-bucket offset of every wanted rank; the gathered buckets get scratch slots.
+  std::array<std::size_t, kNumPercentiles> rank{};
+  std::array<std::size_t, kNumPercentiles> bucket{};
+  std::array<std::size_t, kNumPercentiles> bucketStart{};
+  for (int i = 0; i < kNumPercentiles; ++i)
+  {
+    rank[i] = nearestRank(kPercentiles[i], n) - 1;
+  }
+  std::size_t below = 0;
+  int next = 0;
+  for (std::size_t b = 0; b < kNumBuckets && next < kNumPercentiles; ++b)
+  {
+    while (next < kNumPercentiles && rank[next] < below + bucketCount[b])
     {
-      std::nth_element(at(lo), at(k), at(hi));
+      bucket[next] = b;
+      bucketStart[next] = below;
+      ++next;
     }
-    return x[k];
-  };
-  s.p50 = select(0, k50, n);
-  s.p25 = select(0, k25, k50);
-  s.p05 = select(0, k05, k25);
-  s.p75 = select(k50 + 1, k75, n);
-  s.p95 = select(k75 + 1, k95, n);
+    below += bucketCount[b];
+  }
+  std::vector<std::int8_t> slot(kNumBuckets, -1);
+  std::array<std::size_t, kNumPercentiles> slotOffset{};
+  std::size_t gathered = 0;
+  int numSlots = 0;
+  for (int i = 0; i < kNumPercentiles; ++i)
+  {
+    if (slot[bucket[i]] < 0)
+    {
+      slot[bucket[i]] = static_cast<std::int8_t>(numSlots);
+      slotOffset[numSlots++] = gathered;
+      gathered += bucketCount[bucket[i]];
+    }
+  }
+  // Pass 2: gather the wanted buckets, then select inside each.
+  std::vector<double> scratch(gathered);
+  std::array<std::size_t, kNumPercentiles> fill = slotOffset;
+  for (double v : values)
+  {
+    if (std::isfinite(v))
+    {
+      const int k = slot[bucketOf(v)];
+      if (k >= 0)
+      {
+        scratch[fill[k]++] = v;
+      }
+    }
+  }
+  double* result[kNumPercentiles] = { &s.p05, &s.p25, &s.p50, &s.p75, &s.p95 };
+  for (int i = 0; i < kNumPercentiles; ++i)
+  {
+    const int k = slot[bucket[i]];
+    const auto first = scratch.begin() + static_cast<std::ptrdiff_t>(slotOffset[k]);
+    const auto last = first + static_cast<std::ptrdiff_t>(bucketCount[bucket[i]]);
+    const auto nth = first + static_cast<std::ptrdiff_t>(rank[i] - bucketStart[i]);
+    std::nth_element(first, nth, last);
+    *result[i] = *nth;
+  }
   return s;
 }
 

@@ -26,7 +26,8 @@ struct Statistic
   std::size_t count;
 };
 
-/// O(n) (selection, no full sort); the mean is summed in input order (deterministic).
+/// O(n): a one-level radix select (16 key bits) then nth_element inside the few buckets holding
+/// the wanted ranks; the mean is summed in input order (deterministic).
 Statistic computeStatistic(const std::vector<double>& values);
 
 /// Nearest rank (1-based) of percentile p among n values.

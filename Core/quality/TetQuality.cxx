@@ -84,6 +84,7 @@ double orthogonalityDeviationDeg(const std::array<double, 6>& l2)
         o[n++] = j;
       }
     }
+    // Compare squared cosines: one square root at the end instead of twelve.
     double worst = 0.0;
     for (int a = 0; a < 3; ++a)
     {
@@ -92,12 +93,12 @@ double orthogonalityDeviationDeg(const std::array<double, 6>& l2)
       const double lij = l2[kEdgeOfPair[i][j]];
       const double lik = l2[kEdgeOfPair[i][k]];
       const double ljk = l2[kEdgeOfPair[j][k]];
-      const double c = std::abs(lij + lik - ljk) / (2.0 * std::sqrt(lij * lik));
-      worst = std::max(worst, c);
+      const double dot2 = lij + lik - ljk;
+      worst = std::max(worst, dot2 * dot2 / (4.0 * lij * lik));
     }
     best = std::min(best, worst);
   }
-  return std::asin(std::min(1.0, best)) * kRadToDeg;
+  return std::asin(std::min(1.0, std::sqrt(best))) * kRadToDeg;
 }
 
 double orthogonalityDeviationDeg(const std::array<Vec3, 4>& p, const Metric& m)

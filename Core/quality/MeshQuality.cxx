@@ -1,0 +1,276 @@
+#include "quality/MeshQuality.h"
+
+#include "quality/ChunkedParallel.h"
+#include "quality/EdgeAlignment.h"
+#include "quality/Statistic.h"
+#include "quality/SymmetricSpectrum.h"
+#include "quality/TetQuality.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <thread>
+
+namespace metricalign
+{
+
+namespace
+{
+
+constexpr std::size_t kChunk = 4096;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Per point data computed once: log M and sqrt(det M).
+struct PointData
+{
+  std::vector<Metric> logMetric;
+  std::vector<double> sqrtDet;
+};
+
+int threadCount(const MeshQualityOptions& options)
+{
+  if (options.threads > 0)
+  {
+    return options.threads;
+  }
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void validate(const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
+  const MeshQualityOptions& options)
+{
+  if (points.size() != metrics.size())
+  {
+    throw std::invalid_argument("computeMeshQuality: one metric per point is required");
+  }
+  if (!(options.eigenvalueTieRatio >= 1.0) || !(options.alignedAngleDeg > 0.0))
+  {
+    throw std::invalid_argument("computeMeshQuality: eigenvalueTieRatio must be >= 1 and alignedAngleDeg > 0");
+  }
+}
+
+PointData computePointData(const std::vector<Metric>& metrics, int threads, ProgressObserver& progress)
+{
+  PointData d;
+  d.logMetric.resize(metrics.size());
+  d.sqrtDet.resize(metrics.size());
+  parallelChunks(metrics.size(), kChunk, threads, { progress, 0.0, 0.1, "point metrics" },
+    [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i)
+      {
+        d.logMetric[i] = logOf(metrics[i]);
+        d.sqrtDet[i] = std::sqrt(std::max(0.0, metrics[i].determinant()));
+      }
+    });
+  return d;
+}
+
+EdgeMeasures computeEdgeMeasures(const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
+  const PointData& pd, const MeshEdges& topology, const MeshQualityOptions& options, int threads,
+  ProgressObserver& progress)
+{
+  const std::size_t n = topology.edges.size();
+  EdgeMeasures m;
+  m.length.resize(n);
+  m.alignmentDeg.resize(n);
+  parallelChunks(n, kChunk, threads, { progress, 0.2, 0.6, "edge measures" },
+    [&](std::size_t first, std::size_t last) {
+      for (std::size_t e = first; e < last; ++e)
+      {
+        const int a = topology.edges[e][0];
+        const int b = topology.edges[e][1];
+        const Vec3 v = points[b] - points[a];
+        m.length[e] = edgeLengthFromEnds(metrics[a].length(v), metrics[b].length(v));
+        Metric meanLog;
+        for (int k = 0; k < 6; ++k)
+        {
+          meanLog[k] = 0.5 * (pd.logMetric[a][k] + pd.logMetric[b][k]);
+        }
+        m.alignmentDeg[e] = alignmentAngleDegFromLog(meanLog, v, options.eigenvalueTieRatio);
+      }
+    });
+  return m;
+}
+
+/// Everything a cell needs from its 4 vertices and 6 edges.
+void computeCell(std::size_t t, const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
+  const PointData& pd, const std::array<int, 4>& tet, const std::array<int, 6>& edgeIds,
+  const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
+{
+  const std::array<Vec3, 4> p{ { points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]] } };
+  const double volume = tetVolume(p[0], p[1], p[2], p[3]);
+  int largest = 0;
+  double sqrtDetSum = pd.sqrtDet[tet[0]];
+  Metric meanLog = pd.logMetric[tet[0]];
+  for (int i = 1; i < 4; ++i)
+  {
+    const double sd = pd.sqrtDet[tet[i]];
+    largest = sd > pd.sqrtDet[tet[largest]] ? i : largest;
+    sqrtDetSum += sd;
+    for (int k = 0; k < 6; ++k)
+    {
+      meanLog[k] += pd.logMetric[tet[i]][k];
+    }
+  }
+  const std::array<Vec3, 6> d = tetEdgeVectors(p);
+  c.meanRatio[t] = meanRatio(volume, pd.sqrtDet[tet[largest]], edgeLengthsSquared(metrics[tet[largest]], d));
+  for (int k = 0; k < 6; ++k)
+  {
+    meanLog[k] *= 0.25;
+  }
+  // Angles are scale-free: exp(B) of the shifted mean log stands for the cell-mean metric.
+  const ExpQuadraticForm cellMetric = expQuadraticForm(meanLog);
+  std::array<double, 6> l2;
+  for (int e = 0; e < 6; ++e)
+  {
+    l2[e] = cellMetric(d[e]);
+  }
+  c.orthogonalityDeviationDeg[t] = orthogonalityDeviationDeg(l2);
+  c.metricVolume[t] = volume * 0.25 * sqrtDetSum;
+
+  double lmin = std::numeric_limits<double>::infinity();
+  double lmax = -lmin;
+  double angleSum = 0.0;
+  double angleMax = -std::numeric_limits<double>::infinity();
+  int aligned = 0;
+  for (int id : edgeIds)
+  {
+    const double l = em.length[id];
+    const double angle = em.alignmentDeg[id];
+    lmin = std::min(lmin, l);
+    lmax = std::max(lmax, l);
+    angleSum += angle;
+    // A NaN angle (zero-length edge) must propagate to the max, so no std::max here.
+    if (std::isnan(angle) || angle > angleMax)
+    {
+      angleMax = std::isnan(angleMax) ? angleMax : angle;
+    }
+    aligned += angle < alignedAngleDeg ? 1 : 0;
+  }
+  c.edgeLengthMin[t] = lmin;
+  c.edgeLengthMax[t] = lmax;
+  c.alignmentMeanDeg[t] = angleSum / 6.0;
+  c.alignmentMaxDeg[t] = angleMax;
+  c.alignedEdgeCount[t] = aligned;
+}
+
+CellQuality computeCells(const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
+  const PointData& pd, const std::vector<std::array<int, 4>>& tets, const MeshEdges& topology,
+  const EdgeMeasures& em, const MeshQualityOptions& options, int threads, ProgressObserver& progress)
+{
+  const std::size_t n = tets.size();
+  CellQuality c;
+  for (auto* a : { &c.meanRatio, &c.edgeLengthMin, &c.edgeLengthMax, &c.metricVolume,
+         &c.alignmentMeanDeg, &c.alignmentMaxDeg, &c.orthogonalityDeviationDeg })
+  {
+    a->resize(n);
+  }
+  c.alignedEdgeCount.resize(n);
+  parallelChunks(n, kChunk, threads, { progress, 0.6, 0.9, "cell measures" },
+    [&](std::size_t first, std::size_t last) {
+      for (std::size_t t = first; t < last; ++t)
+      {
+        computeCell(t, points, metrics, pd, tets[t], topology.tetEdges[t], em,
+          options.alignedAngleDeg, c);
+      }
+    });
+  return c;
+}
+
+double fraction(std::size_t part, std::size_t whole)
+{
+  return whole ? static_cast<double>(part) / static_cast<double>(whole) : kNaN;
+}
+
+QualitySummary summarise(const MeshQualityResult& r, std::size_t numPoints, const MeshQualityOptions& options)
+{
+  QualitySummary s;
+  s.vertices = numPoints;
+  s.tets = r.cells.meanRatio.size();
+  s.edges = r.edges.length.size();
+  s.alignedAngleDeg = options.alignedAngleDeg;
+  std::size_t inBand = 0;
+  std::size_t aligned = 0;
+  const double lo = 1.0 / std::sqrt(2.0);
+  const double hi = std::sqrt(2.0);
+  for (std::size_t e = 0; e < s.edges; ++e)
+  {
+    const double l = r.edges.length[e];
+    inBand += (l >= lo && l <= hi) ? 1 : 0;
+    aligned += r.edges.alignmentDeg[e] < options.alignedAngleDeg ? 1 : 0;
+  }
+  std::size_t below = 0;
+  for (std::size_t t = 0; t < s.tets; ++t)
+  {
+    s.complexity += std::abs(r.cells.metricVolume[t]);
+    below += r.cells.meanRatio[t] < 0.1 ? 1 : 0;
+  }
+  s.edgesInBand = fraction(inBand, s.edges);
+  s.alignedEdgeFraction = fraction(aligned, s.edges);
+  s.qualityBelow01Fraction = fraction(below, s.tets);
+  s.tetsPerComplexity = s.complexity > 0.0 ? static_cast<double>(s.tets) / s.complexity : kNaN;
+  s.edgeLength = computeStatistic(r.edges.length);
+  s.alignment = computeStatistic(r.edges.alignmentDeg);
+  s.meanRatio = computeStatistic(r.cells.meanRatio);
+  s.orthogonality = computeStatistic(r.cells.orthogonalityDeviationDeg);
+  s.metricVolume = computeStatistic(r.cells.metricVolume);
+  return s;
+}
+
+std::vector<Histogram> makeHistograms(const MeshQualityResult& r, int bins)
+{
+  return { makeHistogram("metric edge length", r.edges.length, 0.0, 2.0 * std::sqrt(2.0), bins),
+    makeHistogram("mean ratio quality", r.cells.meanRatio, 0.0, 1.0, bins),
+    makeHistogram("alignment angle", r.edges.alignmentDeg, 0.0,
+      std::acos(1.0 / std::sqrt(3.0)) * 57.29577951308232, bins),
+    makeHistogram("orthogonality deviation", r.cells.orthogonalityDeviationDeg, 0.0, 90.0, bins) };
+}
+
+} // namespace
+
+MeshQualityResult computeMeshQuality(const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 4>>& tets, const std::vector<Metric>& pointMetrics,
+  const MeshQualityOptions& options, ProgressObserver& progress)
+{
+  validate(points, pointMetrics, options);
+  const int threads = threadCount(options);
+  MeshQualityResult r;
+  auto start = Clock::now();
+  const PointData pd = computePointData(pointMetrics, threads, progress);
+  r.timings.points = secondsSince(start);
+
+  start = Clock::now();
+  r.topology = extractEdges(tets, points.size());
+  r.timings.edgeExtraction = secondsSince(start);
+  if (progress.shouldAbort())
+  {
+    throw AbortedError{ "edge extraction" };
+  }
+  progress.progress(0.2, "edge extraction");
+
+  start = Clock::now();
+  r.edges = computeEdgeMeasures(points, pointMetrics, pd, r.topology, options, threads, progress);
+  r.timings.edges = secondsSince(start);
+
+  start = Clock::now();
+  r.cells = computeCells(points, pointMetrics, pd, tets, r.topology, r.edges, options, threads, progress);
+  r.timings.cells = secondsSince(start);
+
+  start = Clock::now();
+  r.summary = summarise(r, points.size(), options);
+  r.histograms = makeHistograms(r, options.histogramBins);
+  r.timings.summary = secondsSince(start);
+  progress.progress(1.0, "quality summary");
+  return r;
+}
+
+} // namespace metricalign

@@ -1,0 +1,115 @@
+#include "quality/SymmetricSpectrum.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace metricalign
+{
+
+namespace
+{
+
+constexpr double kTwoPiOver3 = 2.0943951023931957;
+
+/// Eigenvalues of a trace-free symmetric tensor, descending.
+Vec3 traceFreeEigenvalues(const Metric& b)
+{
+  const double offDiagonal = b[3] * b[3] + b[4] * b[4] + b[5] * b[5];
+  const double p2 = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2] + 2.0 * offDiagonal) / 6.0;
+  if (!(p2 > 0.0))
+  {
+    return Vec3::Zero();
+  }
+  const double p = std::sqrt(p2);
+  // det(B / p) / 2 is the cosine of 3 phi; clamp the round-off outside [-1, 1].
+  const double r = std::clamp(b.determinant() / (2.0 * p2 * p), -1.0, 1.0);
+  const double phi = std::acos(r) / 3.0;
+  // cos(phi + 2 pi / 3) = -cos(phi) / 2 - sin(phi) sqrt(3) / 2, with phi in [0, pi / 3].
+  const double c = std::cos(phi);
+  const double sn = std::sqrt(std::max(0.0, 1.0 - c * c));
+  const double largest = 2.0 * p * c;
+  const double smallest = -p * (c + 1.7320508075688772 * sn);
+  const double middle = -largest - smallest;
+  return Vec3(largest, std::clamp(middle, smallest, largest), smallest);
+}
+
+} // namespace
+
+Vec3 symmetricEigenvalues(const Metric& s)
+{
+  const ShiftedSpectrum sp = shiftedSpectrum(s);
+  return sp.mu + Vec3::Constant(sp.tau);
+}
+
+ShiftedSpectrum shiftedSpectrum(const Metric& s)
+{
+  ShiftedSpectrum sp;
+  sp.tau = (s[0] + s[1] + s[2]) / 3.0;
+  sp.b = s;
+  for (int i = 0; i < 3; ++i)
+  {
+    sp.b[i] -= sp.tau;
+  }
+  sp.mu = traceFreeEigenvalues(sp.b);
+  return sp;
+}
+
+Vec3 ShiftedSpectrum::forms(const Vec3& v) const
+{
+  const Vec3 bv(b[0] * v[0] + b[3] * v[1] + b[5] * v[2], b[3] * v[0] + b[1] * v[1] + b[4] * v[2],
+    b[5] * v[0] + b[4] * v[1] + b[2] * v[2]);
+  return Vec3(v.squaredNorm(), v.dot(bv), bv.squaredNorm());
+}
+
+namespace
+{
+
+/// e[a, b] from e^a and e^b: the plain quotient when |a - b| is large enough not to cancel.
+double expDividedDifference(double a, double b, double ea, double eb)
+{
+  const double d = a - b;
+  if (std::abs(d) > 0.5)
+  {
+    return (ea - eb) / d;
+  }
+  return d == 0.0 ? eb : eb * (std::expm1(d) / d);
+}
+
+} // namespace
+
+double expDividedDifference(double a, double b)
+{
+  return expDividedDifference(a, b, std::exp(a), std::exp(b));
+}
+
+ExpQuadraticForm expQuadraticForm(const Metric& s)
+{
+  ExpQuadraticForm q;
+  q.spectrum = shiftedSpectrum(s);
+  const Vec3& mu = q.spectrum.mu;
+  const double e0 = std::exp(mu[0]);
+  const double e1 = std::exp(mu[1]);
+  q.f0 = e0;
+  q.f01 = expDividedDifference(mu[0], mu[1], e0, e1);
+  const double spread = mu[0] - mu[2];
+  if (spread > 1e-6)
+  {
+    q.f012 = (q.f01 - expDividedDifference(mu[1], mu[2], e1, std::exp(mu[2]))) / spread;
+  }
+  else
+  {
+    // All three nearly equal: e[a,b,c] -> e^m / 2; the error multiplies a term O(spread^2).
+    q.f012 = 0.5 * std::exp((mu[0] + mu[1] + mu[2]) / 3.0);
+  }
+  return q;
+}
+
+double ExpQuadraticForm::operator()(const Vec3& v) const
+{
+  const Vec3 s = spectrum.forms(v);
+  const Vec3& mu = spectrum.mu;
+  return f0 * s[0] + f01 * (s[1] - mu[0] * s[0]) +
+    f012 * (s[2] - (mu[0] + mu[1]) * s[1] + mu[0] * mu[1] * s[0]);
+}
+
+} // namespace metricalign

@@ -1,0 +1,54 @@
+/// \file SymmetricSpectrum.h
+/// \brief Eigenvalue-only algebra of symmetric 3x3 tensors: closed-form eigenvalues, spectral
+/// projections and quadratic forms of exp(S), without eigenvectors.
+///
+/// For a symmetric S (VTK order) shifted to B = S - tau I, tau = tr(S)/3, with eigenvalues
+/// mu_0 >= mu_1 >= mu_2 (trigonometric closed form) and a vector v, everything below is a
+/// combination of the three scalars s0 = v.v, s1 = v.Bv, s2 = Bv.Bv:
+/// - squared projection on the eigenvector of mu_i (mu_i simple):
+///     (r_i.v)^2 = (s2 - (mu_j + mu_k) s1 + mu_j mu_k s0) / ((mu_i - mu_j)(mu_i - mu_k));
+/// - v^T exp(B) v by Newton interpolation of exp on the eigenvalues (stable for close ones):
+///     f0 s0 + f01 (s1 - mu_0 s0) + f012 (s2 - (mu_0 + mu_1) s1 + mu_0 mu_1 s0),
+///   f0 = e^mu_0, f01 = e[mu_0, mu_1], f012 = e[mu_0, mu_1, mu_2] (divided differences).
+/// This costs a fraction of an eigen-decomposition. Accuracy: absolute errors of order
+/// eps |B|^2 / gap^2 |v|^2 on projections (gap between mu_i and the others) and
+/// eps |B|^2 e^(mu_0) |v|^2 on the quadratic form; enough for angles and lengths unless the
+/// eigenvalue ratio of exp(S) exceeds ~1e8.
+#pragma once
+
+#include "metric/Metric.h"
+
+namespace metricalign
+{
+
+/// Eigenvalues of a symmetric tensor, descending.
+Vec3 symmetricEigenvalues(const Metric& s);
+
+/// S = tau I + B with tau = tr(S)/3; mu = eigenvalues of B (descending).
+struct ShiftedSpectrum
+{
+  Metric b;
+  double tau = 0.0;
+  Vec3 mu = Vec3::Zero();
+  /// s0 = v.v, s1 = v.Bv, s2 = Bv.Bv.
+  Vec3 forms(const Vec3& v) const;
+};
+
+ShiftedSpectrum shiftedSpectrum(const Metric& s);
+
+/// v -> v^T exp(B) v (= e^-tau v^T exp(S) v) for the tensor given to expQuadraticForm().
+struct ExpQuadraticForm
+{
+  ShiftedSpectrum spectrum;
+  double f0 = 1.0;
+  double f01 = 1.0;
+  double f012 = 0.5;
+  double operator()(const Vec3& v) const;
+};
+
+ExpQuadraticForm expQuadraticForm(const Metric& s);
+
+/// e[a, b] = (e^a - e^b) / (a - b), stable for a close to b.
+double expDividedDifference(double a, double b);
+
+} // namespace metricalign
