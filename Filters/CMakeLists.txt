@@ -1,0 +1,19 @@
+# MetricAlign::Filters: the VTK module, the only layer that knows both VTK and Core.
+# Built statically into the plugin (ParaView's ElevationFilter pattern) and linked by the CLI.
+set(classes
+  vtkAnalyticMetric
+  vtkMetricMeshQuality
+)
+
+set(private_sources
+  MetricAlignVTKConversion.cxx)
+set(private_headers
+  MetricAlignArrayNames.h
+  MetricAlignVTKConversion.h)
+
+vtk_module_add_module(MetricAlign::Filters
+  FORCE_STATIC
+  CLASSES ${classes}
+  SOURCES ${private_sources}
+  PRIVATE_HEADERS ${private_headers})
+vtk_module_link(MetricAlign::Filters PRIVATE MetricAlign::Core)

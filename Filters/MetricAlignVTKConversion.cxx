@@ -1,0 +1,188 @@
+#include "MetricAlignVTKConversion.h"
+
+#include "quality/SizeTensor.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cstdint>
+
+namespace metricalign
+{
+
+bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
+  std::vector<Metric>& metrics, std::string& message)
+{
+  metrics.clear();
+  if (!array)
+  {
+    message = "no metric array";
+    return false;
+  }
+  const int numComponents = array->GetNumberOfComponents();
+  if (numComponents != 6 && numComponents != 9)
+  {
+    message = std::string("metric array '") + (array->GetName() ? array->GetName() : "") +
+      "' must have 6 (XX,YY,ZZ,XY,YZ,XZ) or 9 components, it has " +
+      std::to_string(numComponents);
+    return false;
+  }
+  const vtkIdType numTuples = array->GetNumberOfTuples();
+  std::vector<double> values(static_cast<std::size_t>(numTuples) * numComponents);
+  const auto range = vtk::DataArrayValueRange(array);
+  std::copy(range.begin(), range.end(), values.begin());
+  const MetricValidationResult result = convertMetrics(
+    values.data(), static_cast<std::size_t>(numTuples), numComponents, options, metrics);
+  message = result.message;
+  if (result.ok && result.repairedCount > 0 && message.empty())
+  {
+    message = std::to_string(result.repairedCount) +
+      " metric tensors were not positive definite and were repaired (eigenvalues clamped)";
+  }
+  return result.ok;
+}
+
+vtkSmartPointer<vtkDoubleArray> toVTKMetrics(const std::vector<Metric>& metrics, const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(6);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(metrics.size()));
+  const char* componentNames[6] = { "XX", "YY", "ZZ", "XY", "YZ", "XZ" };
+  for (int c = 0; c < 6; ++c)
+  {
+    array->SetComponentName(c, componentNames[c]);
+  }
+  double* out = array->GetPointer(0);
+  for (std::size_t i = 0; i < metrics.size(); ++i)
+  {
+    std::copy(metrics[i].m.begin(), metrics[i].m.end(), out + 6 * i);
+  }
+  return array;
+}
+
+vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(
+  const std::vector<Metric>& metrics, const char* name)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(9);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(metrics.size()));
+  double* out = array->GetPointer(0);
+  for (std::size_t i = 0; i < metrics.size(); ++i)
+  {
+    const Mat3 s = sizeTensor(metrics[i]).matrix();
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out[9 * i + 3 * r + c] = s(r, c);
+      }
+    }
+  }
+  return array;
+}
+
+std::vector<Vec3> toCorePoints(vtkPoints* points)
+{
+  std::vector<Vec3> result;
+  if (!points)
+  {
+    return result;
+  }
+  result.resize(static_cast<std::size_t>(points->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    result[static_cast<std::size_t>(i)] = Vec3(p[0], p[1], p[2]);
+  }
+  return result;
+}
+
+TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid)
+{
+  const std::vector<Vec3> points = toCorePoints(grid->GetPoints());
+  vtkCellArray* cells = grid->GetCells();
+  const vtkIdType numCells = grid->GetNumberOfCells();
+  // VTK may store offsets/connectivity as 32- or 64-bit: copy into int64 for Core.
+  std::vector<std::int64_t> offsets(static_cast<std::size_t>(numCells) + 1, 0);
+  std::vector<std::int64_t> connectivity;
+  std::vector<unsigned char> types(static_cast<std::size_t>(numCells), 0);
+  if (cells && numCells > 0)
+  {
+    const auto offsetRange = vtk::DataArrayValueRange<1>(cells->GetOffsetsArray());
+    std::copy(offsetRange.begin(), offsetRange.end(), offsets.begin());
+    const auto connRange = vtk::DataArrayValueRange<1>(cells->GetConnectivityArray());
+    connectivity.assign(connRange.begin(), connRange.end());
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      types[static_cast<std::size_t>(c)] = static_cast<unsigned char>(grid->GetCellType(c));
+    }
+  }
+  CellArrays arrays{ offsets.data(), connectivity.data(), types.data(),
+    static_cast<std::size_t>(numCells) };
+  return tetrahedralizeCells(points, arrays);
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> toVTKTetGrid(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets)
+{
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> vtkpoints;
+  vtkpoints->SetDataTypeToDouble();
+  vtkpoints->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    vtkpoints->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+  }
+  grid->SetPoints(vtkpoints);
+
+  vtkNew<vtkIdTypeArray> offsets;
+  offsets->SetNumberOfValues(static_cast<vtkIdType>(tets.size()) + 1);
+  vtkNew<vtkIdTypeArray> connectivity;
+  connectivity->SetNumberOfValues(static_cast<vtkIdType>(4 * tets.size()));
+  for (std::size_t t = 0; t < tets.size(); ++t)
+  {
+    offsets->SetValue(static_cast<vtkIdType>(t), static_cast<vtkIdType>(4 * t));
+    for (int k = 0; k < 4; ++k)
+    {
+      connectivity->SetValue(static_cast<vtkIdType>(4 * t + k), tets[t][k]);
+    }
+  }
+  offsets->SetValue(static_cast<vtkIdType>(tets.size()), static_cast<vtkIdType>(4 * tets.size()));
+  vtkNew<vtkCellArray> cellArray;
+  cellArray->SetData(offsets, connectivity);
+  grid->SetCells(VTK_TETRA, cellArray);
+  return grid;
+}
+
+AlgorithmProgress::AlgorithmProgress(vtkAlgorithm* algorithm, double begin, double end)
+  : Algorithm(algorithm)
+  , Begin(begin)
+  , End(end)
+{
+}
+
+void AlgorithmProgress::progress(double fraction, const char* stage)
+{
+  this->Algorithm->SetProgressText(stage);
+  this->Algorithm->UpdateProgress(this->Begin + (this->End - this->Begin) * fraction);
+}
+
+bool AlgorithmProgress::shouldAbort()
+{
+  return this->Algorithm->CheckAbort();
+}
+
+} // namespace metricalign

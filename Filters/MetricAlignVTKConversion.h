@@ -1,0 +1,59 @@
+/// \file MetricAlignVTKConversion.h
+/// \brief Conversions between VTK data and Core's plain arrays (the only VTK <-> Core bridge).
+#pragma once
+
+#include "common/Progress.h"
+#include "mesh/CellTetrahedralizer.h"
+#include "metric/Metric.h"
+#include "metric/MetricValidation.h"
+
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkPoints;
+class vtkUnstructuredGrid;
+
+namespace metricalign
+{
+
+/// Reads a 6- or 9-component point tensor array (float or double) into validated metrics.
+/// Returns false with a message naming the first offending point on bad input.
+bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
+  std::vector<Metric>& metrics, std::string& message);
+
+/// 6-component double array (XX,YY,ZZ,XY,YZ,XZ) with named components.
+vtkSmartPointer<vtkDoubleArray> toVTKMetrics(const std::vector<Metric>& metrics, const char* name);
+
+/// 9-component array of M^(-1/2) (Tensor Glyph draws the unit ball of M with it).
+vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(const std::vector<Metric>& metrics, const char* name);
+
+std::vector<Vec3> toCorePoints(vtkPoints* points);
+
+/// Every cell of the grid, tetrahedralised conformingly (see CellTetrahedralizer).
+TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid);
+
+/// A tetrahedral grid from Core points and tets.
+vtkSmartPointer<vtkUnstructuredGrid> toVTKTetGrid(
+  const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets);
+
+/// Bridges Core progress and abort to a VTK algorithm (UpdateProgress / CheckAbort).
+class AlgorithmProgress final : public ProgressObserver
+{
+public:
+  AlgorithmProgress(vtkAlgorithm* algorithm, double begin = 0.0, double end = 1.0);
+  void progress(double fraction, const char* stage) override;
+  bool shouldAbort() override;
+
+private:
+  vtkAlgorithm* Algorithm;
+  double Begin;
+  double End;
+};
+
+} // namespace metricalign

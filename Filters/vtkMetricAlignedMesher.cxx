@@ -1,0 +1,274 @@
+#include "vtkMetricAlignedMesher.h"
+
+#include "MetricAlignArrayNames.h"
+#include "MetricAlignVTKConversion.h"
+#include "adapt/MeshAdapter.h"
+#include "mesh/BackgroundMesh.h"
+#include "metric/MetricInterpolation.h"
+#include "quality/MeshQuality.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <map>
+
+vtkStandardNewMacro(vtkMetricAlignedMesher);
+
+namespace
+{
+using namespace metricalign;
+
+/// Metrics for points the tetrahedralisation added (hex centroids): the log-Euclidean mean of
+/// the metrics of their neighbours in the tets that contain them.
+void completeSteinerMetrics(const TetMesh& mesh, std::vector<Metric>& metrics)
+{
+  const std::size_t original = metrics.size();
+  if (mesh.points.size() == original)
+  {
+    return;
+  }
+  std::vector<std::vector<Metric>> neighbours(mesh.points.size() - original);
+  for (const auto& tet : mesh.tets)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      if (static_cast<std::size_t>(tet[a]) < original)
+      {
+        continue;
+      }
+      for (int b = 0; b < 4; ++b)
+      {
+        if (static_cast<std::size_t>(tet[b]) < original)
+        {
+          neighbours[tet[a] - original].push_back(metrics[tet[b]]);
+        }
+      }
+    }
+  }
+  for (const auto& around : neighbours)
+  {
+    const std::vector<double> weights(around.size(), 1.0);
+    metrics.push_back(around.empty() ? Metric()
+                                     : interpolateLogEuclidean(around.data(), weights.data(),
+                                         static_cast<int>(around.size())));
+  }
+}
+
+vtkSmartPointer<vtkPolyData> toVTKBoundary(const AdaptResult& result)
+{
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  std::map<int, vtkIdType> used;
+  vtkNew<vtkCellArray> triangles;
+  for (const auto& face : result.boundaryFaces)
+  {
+    vtkIdType ids[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      auto it = used.find(face[k]);
+      if (it == used.end())
+      {
+        it = used.emplace(face[k], points->InsertNextPoint(result.points[face[k]].data())).first;
+      }
+      ids[k] = it->second;
+    }
+    triangles->InsertNextCell(3, ids);
+  }
+  surface->SetPoints(points);
+  surface->SetPolys(triangles);
+  vtkNew<vtkIntArray> tags;
+  tags->SetName("BoundaryRegion");
+  tags->SetNumberOfTuples(static_cast<vtkIdType>(result.boundaryFaces.size()));
+  for (std::size_t f = 0; f < result.boundaryFaces.size(); ++f)
+  {
+    tags->SetValue(static_cast<vtkIdType>(f),
+      f < result.boundaryFaceTags.size() ? result.boundaryFaceTags[f] : 0);
+  }
+  surface->GetCellData()->AddArray(tags);
+  return surface;
+}
+} // namespace
+
+vtkMetricAlignedMesher::vtkMetricAlignedMesher()
+{
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
+  this->SetRegionArrayName("RegionId");
+}
+
+vtkMetricAlignedMesher::~vtkMetricAlignedMesher()
+{
+  this->SetRegionArrayName(nullptr);
+}
+
+int vtkMetricAlignedMesher::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 1)
+  {
+    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkPolyData");
+    return 1;
+  }
+  return this->Superclass::FillOutputPortInformation(port, info);
+}
+
+int vtkMetricAlignedMesher::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* boundary = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !output || !boundary)
+  {
+    vtkErrorMacro("Metric Aligned Mesher needs an unstructured grid on its input.");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    return 1; // empty in, empty out
+  }
+
+  int association = -1;
+  vtkDataArray* metricArray = this->GetInputArrayToProcess(0, inputVector, association);
+  if (!metricArray)
+  {
+    vtkErrorMacro("No metric array: give the grid a point tensor array (6 or 9 components) "
+                  "or select one in 'Metric'.");
+    return 0;
+  }
+  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    vtkErrorMacro("The metric array '" << metricArray->GetName()
+                                       << "' is cell data; the metric must be point data "
+                                          "(apply Cell Data to Point Data first).");
+    return 0;
+  }
+  MetricValidationOptions validation;
+  validation.repair = this->RepairMetric ? MetricRepair::ClampEigenvalues : MetricRepair::Fail;
+  std::vector<Metric> metrics;
+  std::string message;
+  if (!toCoreMetrics(metricArray, validation, metrics, message))
+  {
+    vtkErrorMacro("Invalid metric: " << message);
+    return 0;
+  }
+  if (!message.empty())
+  {
+    vtkWarningMacro(<< message);
+  }
+
+  this->SetProgressText("tetrahedralising the input");
+  TetrahedralizeResult cells = toCoreTetrahedra(input);
+  if (!cells.ok)
+  {
+    vtkErrorMacro("Cannot use the input cells: " << cells.message);
+    return 0;
+  }
+  if (cells.mesh.tets.empty())
+  {
+    vtkErrorMacro("The input has no 3D cells (" << input->GetNumberOfCells()
+                                                << " cells, none of them volumetric).");
+    return 0;
+  }
+  if (!cells.message.empty())
+  {
+    vtkWarningMacro(<< cells.message);
+  }
+  completeSteinerMetrics(cells.mesh, metrics);
+
+  std::vector<int> tetRegion;
+  vtkDataArray* regions =
+    this->RegionArrayName ? input->GetCellData()->GetArray(this->RegionArrayName) : nullptr;
+  if (regions)
+  {
+    tetRegion.resize(cells.mesh.tets.size());
+    for (std::size_t t = 0; t < tetRegion.size(); ++t)
+    {
+      tetRegion[t] = static_cast<int>(regions->GetComponent(cells.parentCell[t], 0));
+    }
+  }
+
+  this->SetProgressText("building the background mesh");
+  const BackgroundMesh background(cells.mesh, metrics);
+
+  AdaptInput adaptInput;
+  adaptInput.points = &cells.mesh.points;
+  adaptInput.tets = &cells.mesh.tets;
+  adaptInput.tetRegion = regions ? &tetRegion : nullptr;
+  adaptInput.metric = &background;
+  AdaptOptions options;
+  options.placement = static_cast<PointPlacement>(this->Placement);
+  options.featureAngleDeg = this->FeatureAngle;
+  options.keepInputBoundary = this->KeepInputBoundary;
+  options.maxIterations = this->MaximumIterations;
+  options.allowLargeOutput = this->AllowLargeOutput;
+
+  AlgorithmProgress progress(this, 0.0, this->ComputeQuality ? 0.9 : 1.0);
+  const AdaptResult result = adaptMesh(adaptInput, options, progress);
+  if (!result.ok)
+  {
+    if (this->CheckAbort())
+    {
+      return 1;
+    }
+    vtkErrorMacro("Mesh generation failed: " << result.message);
+    return 0;
+  }
+  for (const std::string& target : result.stats.targetsNotMet)
+  {
+    vtkWarningMacro("Target not met: " << target);
+  }
+
+  vtkSmartPointer<vtkUnstructuredGrid> grid = toVTKTetGrid(result.points, result.tets);
+  output->ShallowCopy(grid);
+  output->GetPointData()->AddArray(toVTKMetrics(result.pointMetrics, names::Metric));
+  output->GetPointData()->SetActiveTensors(names::Metric);
+  if (!result.tetRegion.empty())
+  {
+    vtkNew<vtkIntArray> region;
+    region->SetName(this->RegionArrayName);
+    region->SetNumberOfTuples(static_cast<vtkIdType>(result.tetRegion.size()));
+    for (std::size_t t = 0; t < result.tetRegion.size(); ++t)
+    {
+      region->SetValue(static_cast<vtkIdType>(t), result.tetRegion[t]);
+    }
+    output->GetCellData()->AddArray(region);
+  }
+  vtkNew<vtkStringArray> json;
+  json->SetName(names::AdaptSummaryJson);
+  json->InsertNextValue(result.stats.toJson());
+  output->GetFieldData()->AddArray(json);
+  boundary->ShallowCopy(toVTKBoundary(result));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Placement: " << this->Placement << "\n";
+  os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
+  os << indent << "KeepInputBoundary: " << this->KeepInputBoundary << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
+  os << indent << "RepairMetric: " << this->RepairMetric << "\n";
+  os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
+  os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "")
+     << "\n";
+}

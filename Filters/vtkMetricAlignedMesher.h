@@ -1,0 +1,112 @@
+/**
+ * @class   vtkMetricAlignedMesher
+ * @brief   Generates an anisotropic tetrahedral mesh adapted to, and aligned with, a metric field.
+ *
+ * Input: a vtkUnstructuredGrid of linear 3D cells (tet, hex, voxel, wedge, pyramid) with a
+ * metric point tensor array (6 components XX,YY,ZZ,XY,YZ,XZ, or 9): the background mesh, from
+ * which the metric is interpolated (log-Euclidean) at every new point.
+ *
+ * Output port 0: a valid, conforming tetrahedral grid filling the input domain, with edges of
+ * unit length in the metric, the interpolated metric as the point array "Metric", a "RegionId"
+ * cell array when the input has one, and the run summary in field data.
+ * Output port 1: the output's boundary surface (triangles) with its "BoundaryRegion" ids.
+ *
+ * Point placement (Marcum & Alauzet): STANDARD puts a front face's new point along its metric
+ * normal, ALIGNED along the metric principal direction nearest that normal, ORTHOGONAL builds
+ * right-angle (quasi-structured) elements along the principal directions.
+ */
+#ifndef vtkMetricAlignedMesher_h
+#define vtkMetricAlignedMesher_h
+
+#include "MetricAlignFiltersModule.h"
+#include "vtkUnstructuredGridAlgorithm.h"
+
+class METRICALIGNFILTERS_EXPORT vtkMetricAlignedMesher : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkMetricAlignedMesher* New();
+  vtkTypeMacro(vtkMetricAlignedMesher, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum PlacementStrategies
+  {
+    STANDARD = 0,
+    ALIGNED = 1,
+    ORTHOGONAL = 2
+  };
+
+  ///@{
+  /// Point placement strategy (STANDARD, ALIGNED, ORTHOGONAL). Default ORTHOGONAL.
+  vtkSetClampMacro(Placement, int, STANDARD, ORTHOGONAL);
+  vtkGetMacro(Placement, int);
+  ///@}
+
+  ///@{
+  /// Boundary edges whose faces meet at more than this angle (degrees) are ridges, kept
+  /// exactly. Range [0, 180]; default 30.
+  vtkSetClampMacro(FeatureAngle, double, 0.0, 180.0);
+  vtkGetMacro(FeatureAngle, double);
+  ///@}
+
+  ///@{
+  /// Freeze the input boundary surface (no surface adaptation). Default off.
+  vtkSetMacro(KeepInputBoundary, bool);
+  vtkGetMacro(KeepInputBoundary, bool);
+  vtkBooleanMacro(KeepInputBoundary, bool);
+  ///@}
+
+  ///@{
+  /// Cap on optimisation cycles. Range [1, 100]; default 10.
+  vtkSetClampMacro(MaximumIterations, int, 1, 100);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /// Allow outputs predicted above 1e8 tetrahedra (otherwise refused). Default off.
+  vtkSetMacro(AllowLargeOutput, bool);
+  vtkGetMacro(AllowLargeOutput, bool);
+  vtkBooleanMacro(AllowLargeOutput, bool);
+  ///@}
+
+  ///@{
+  /// Repair metric tensors that are not positive definite (clamp eigenvalues). Default off.
+  vtkSetMacro(RepairMetric, bool);
+  vtkGetMacro(RepairMetric, bool);
+  vtkBooleanMacro(RepairMetric, bool);
+  ///@}
+
+  ///@{
+  /// Add the Metric Mesh Quality cell arrays to the output. Default off.
+  vtkSetMacro(ComputeQuality, bool);
+  vtkGetMacro(ComputeQuality, bool);
+  vtkBooleanMacro(ComputeQuality, bool);
+  ///@}
+
+  ///@{
+  /// Name of an optional integer cell array of region ids whose interfaces are kept.
+  /// Default "RegionId" (ignored when absent).
+  vtkSetStringMacro(RegionArrayName);
+  vtkGetStringMacro(RegionArrayName);
+  ///@}
+
+protected:
+  vtkMetricAlignedMesher();
+  ~vtkMetricAlignedMesher() override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Placement = ORTHOGONAL;
+  double FeatureAngle = 30.0;
+  bool KeepInputBoundary = false;
+  int MaximumIterations = 10;
+  bool AllowLargeOutput = false;
+  bool RepairMetric = false;
+  bool ComputeQuality = false;
+  char* RegionArrayName = nullptr;
+
+private:
+  vtkMetricAlignedMesher(const vtkMetricAlignedMesher&) = delete;
+  void operator=(const vtkMetricAlignedMesher&) = delete;
+};
+
+#endif

@@ -1,0 +1,7 @@
+paraview_add_plugin(MetricAlign
+  VERSION "${PROJECT_VERSION}"
+  MODULES MetricAlign::Filters
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
+  SERVER_MANAGER_XML
+    "${CMAKE_CURRENT_SOURCE_DIR}/AnalyticMetric.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricMeshQuality.xml")

@@ -1,0 +1,114 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="MetricAlignedMesher" class="vtkMetricAlignedMesher" label="Metric Aligned Mesher">
+      <Documentation
+        short_help="Generates an anisotropic tetrahedral mesh adapted to and aligned with a metric."
+        long_help="Generates a valid, boundary-conforming tetrahedral mesh of the input's domain whose edges have unit length in the metric, with metric-aligned or metric-orthogonal point placement and local reconnection.">
+        Generates a valid, boundary-conforming tetrahedral mesh of the input's domain whose edges
+        have unit length in the metric. The input is the background mesh: any linear 3D cells
+        (tetrahedra, hexahedra, voxels, wedges, pyramids) with a metric point tensor array; the
+        metric is interpolated (log-Euclidean) from it at every new point. The boundary is
+        adapted too (its points stay on the input surface; ridges and corners are kept exactly);
+        regions given by an integer cell array keep their interfaces. Output 0: the tetrahedral
+        grid with the interpolated "Metric" point array, "RegionId" cell data when the input has
+        regions, and the run summary (time per stage, counts, edges in band, quality,
+        alignment) in field data as JSON. Output 1: the boundary surface with "BoundaryRegion"
+        cell data. Progress is reported by stage and Abort is honoured.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <Documentation>The background mesh: linear 3D cells with a metric point tensor array.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="Metric" label="Metric" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0">
+        <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The metric point array: 6 components (XX, YY, ZZ, XY, YZ, XZ) or 9. Default: the active
+          point tensors.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Placement" label="Placement" command="SetPlacement"
+        number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Standard"/>
+          <Entry value="1" text="Aligned"/>
+          <Entry value="2" text="Orthogonal"/>
+        </EnumerationDomain>
+        <Documentation>
+          Point placement. Standard: the ideal point of a front face along its metric normal.
+          Aligned: along the metric principal direction nearest that normal. Orthogonal:
+          right-angle placement along the principal directions, giving quasi-structured,
+          metric-aligned elements. Default Orthogonal.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle"
+        number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>
+          Boundary edges whose faces meet at more than this angle (degrees) are ridges and are
+          kept exactly. Range [0, 180]; default 30.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KeepInputBoundary" label="Keep Input Boundary"
+        command="SetKeepInputBoundary" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Freeze the input boundary surface (only the volume is adapted). Default off.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumIterations" label="Maximum Iterations"
+        command="SetMaximumIterations" number_of_elements="1" default_values="10">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>
+          Cap on optimisation cycles; when a target is not met within it, a warning names the
+          target and where. Range [1, 100]; default 10.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AllowLargeOutput" label="Allow Large Output"
+        command="SetAllowLargeOutput" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Allow metrics that ask for more than 1e8 tetrahedra (otherwise refused with the
+          predicted count). Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RepairMetric" label="Repair Metric" command="SetRepairMetric"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Repair tensors that are not positive definite by clamping their eigenvalues, instead
+          of stopping with an error naming the first bad point. Default off.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ComputeQuality" label="Compute Quality" command="SetComputeQuality"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the Metric Mesh Quality cell arrays to the output. Default off.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="RegionArrayName" label="Region Array Name"
+        command="SetRegionArrayName" number_of_elements="1" default_values="RegionId"
+        panel_visibility="advanced">
+        <Documentation>
+          Integer cell array of region ids whose interfaces are kept; ignored when the input has
+          no such array. Default "RegionId".
+        </Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Mesh" index="0"/>
+      <OutputPort name="Boundary" index="1"/>
+    </SourceProxy>
+  </ProxyGroup>
+  <ParaViewFilters>
+    <Category name="Mesh Adaptation" menu_label="Mesh Adaptation">
+      <Proxy group="filters" name="MetricAlignedMesher"/>
+    </Category>
+  </ParaViewFilters>
+</ServerManagerConfiguration>
