@@ -48,7 +48,8 @@ Metric AnalyticMetric::at(const Vec3& p) const
       const double lr = inverseSquare(H0 + 2.0 * (H - H0) * std::abs(r - 0.5));
       const double lt = lambdaH;
       // R diag(lr, lt, lz) R^T written out for a rotation about z.
-      return Metric(c * c * lr + s * s * lt, s * s * lr + c * c * lt, lambdaH, c * s * (lr - lt), 0.0, 0.0);
+      return Metric(
+        c * c * lr + s * s * lt, s * s * lr + c * c * lt, lambdaH, c * s * (lr - lt), 0.0, 0.0);
     }
   }
   return Metric(lambdaH, lambdaH, lambdaH, 0.0, 0.0, 0.0);
@@ -61,7 +62,8 @@ Metric AnalyticMetric::evaluate(const Vec3& p, int* /*hint*/) const
 
 bool parseAnalyticMetricKind(const std::string& name, AnalyticMetricKind& kind)
 {
-  for (AnalyticMetricKind k : { AnalyticMetricKind::Uniform, AnalyticMetricKind::CubeLinear, AnalyticMetricKind::Polar1 })
+  for (AnalyticMetricKind k :
+    { AnalyticMetricKind::Uniform, AnalyticMetricKind::CubeLinear, AnalyticMetricKind::Polar1 })
   {
     if (name == analyticMetricName(k))
     {

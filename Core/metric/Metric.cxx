@@ -113,7 +113,8 @@ MetricEigen decompose(const Metric& metric)
   // The closed-form solver loses relative accuracy on the small eigenvalues of strongly
   // anisotropic tensors and on nearly repeated ones (non-orthonormal basis); the iterative
   // QL solver is accurate there, at a few times the cost.
-  const double orthoError = (result.R.transpose() * result.R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  const double orthoError =
+    (result.R.transpose() * result.R - Mat3::Identity()).cwiseAbs().maxCoeff();
   const bool illConditioned = result.lambda[2] < 1e-3 * result.lambda[0];
   // (A basis 3e-9 off orthonormal was seen to carry eigenvalue errors of 4e-7 relative on a
   // repeated pair, hence the tight threshold.)
@@ -192,7 +193,8 @@ double tetVolume(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
   return (p1 - p0).dot((p2 - p0).cross(p3 - p0)) / 6.0;
 }
 
-double metricVolume(const Metric& metric, const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
+double metricVolume(
+  const Metric& metric, const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3)
 {
   return tetVolume(p0, p1, p2, p3) * std::sqrt(std::max(0.0, metric.determinant()));
 }

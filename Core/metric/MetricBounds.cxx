@@ -11,7 +11,8 @@ Metric applyBounds(const Metric& m, const MetricBounds& b)
   const MetricEigen e = decompose(m);
   Vec3 lambda = e.lambda;
   // Size bounds as eigenvalue bounds: h <= hMax <=> lambda >= hMax^-2.
-  const double lambdaMin = (b.hMax < std::numeric_limits<double>::infinity()) ? 1.0 / (b.hMax * b.hMax) : 0.0;
+  const double lambdaMin =
+    (b.hMax < std::numeric_limits<double>::infinity()) ? 1.0 / (b.hMax * b.hMax) : 0.0;
   const double lambdaMax =
     (b.hMin > 0.0) ? 1.0 / (b.hMin * b.hMin) : std::numeric_limits<double>::infinity();
   for (int i = 0; i < 3; ++i)

@@ -19,8 +19,8 @@ namespace metricalign
 
 struct MetricBounds
 {
-  double hMin = 0.0;                                           ///< smallest size (0: none)
-  double hMax = std::numeric_limits<double>::infinity();        ///< largest size
+  double hMin = 0.0;                                              ///< smallest size (0: none)
+  double hMax = std::numeric_limits<double>::infinity();          ///< largest size
   double maxAnisotropy = std::numeric_limits<double>::infinity(); ///< largest size ratio, >= 1
 };
 

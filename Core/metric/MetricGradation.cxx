@@ -17,7 +17,8 @@ void checkInput(const std::vector<Metric>& metrics, const std::vector<Vec3>& poi
 {
   if (!(beta >= 1.0) || !std::isfinite(beta))
   {
-    throw std::invalid_argument("gradation: beta must be a finite number >= 1, got " + std::to_string(beta));
+    throw std::invalid_argument(
+      "gradation: beta must be a finite number >= 1, got " + std::to_string(beta));
   }
   if (metrics.size() != points.size())
   {

@@ -56,8 +56,8 @@ std::string readNine(const double* t, double tolerance, Metric& m, bool& symmetr
     if (diff > tol)
     {
       std::ostringstream s;
-      s << "tensor is not symmetric (|" << kNames9[upper[p]] << "-" << kNames9[lower[p]] << "| = " << diff
-        << " > " << tol << ")";
+      s << "tensor is not symmetric (|" << kNames9[upper[p]] << "-" << kNames9[lower[p]]
+        << "| = " << diff << " > " << tol << ")";
       return s.str();
     }
     symmetrised |= diff > 0.0;
@@ -103,12 +103,13 @@ std::string checkDefinite(Metric& m, const MetricValidationOptions& options, boo
 
 } // namespace
 
-MetricValidationResult convertMetrics(const double* values, std::size_t numPoints, int numComponents,
-  const MetricValidationOptions& options, std::vector<Metric>& out)
+MetricValidationResult convertMetrics(const double* values, std::size_t numPoints,
+  int numComponents, const MetricValidationOptions& options, std::vector<Metric>& out)
 {
   MetricValidationResult result;
   out.clear();
-  auto fail = [&](const std::string& message) {
+  auto fail = [&](const std::string& message)
+  {
     result.ok = false;
     result.message = message;
     out.clear();

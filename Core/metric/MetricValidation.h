@@ -42,15 +42,15 @@ struct MetricValidationOptions
 struct MetricValidationResult
 {
   bool ok = true;
-  std::string message;           ///< empty when ok, else names the first offending point
-  std::size_t repairedCount = 0; ///< tensors whose eigenvalues were clamped
+  std::string message;              ///< empty when ok, else names the first offending point
+  std::size_t repairedCount = 0;    ///< tensors whose eigenvalues were clamped
   std::size_t symmetrisedCount = 0; ///< 9-component tensors that were slightly asymmetric
 };
 
 /// Converts numPoints tensors of numComponents doubles each from `values` into `out`.
 /// On failure `out` is cleared, ok = false and `message` says what and where, e.g.
 /// "point 17: metric is not positive definite, eigenvalues (2, 1, -0.5)".
-MetricValidationResult convertMetrics(const double* values, std::size_t numPoints, int numComponents,
-  const MetricValidationOptions& options, std::vector<Metric>& out);
+MetricValidationResult convertMetrics(const double* values, std::size_t numPoints,
+  int numComponents, const MetricValidationOptions& options, std::vector<Metric>& out);
 
 } // namespace metricalign

@@ -3,8 +3,8 @@
 // Prints figures; asserts nothing about speed.
 #include "metric/AnalyticMetric.h"
 #include "metric/MetricGradation.h"
-#include "metric/MetricIntersection.h"
 #include "metric/MetricInterpolation.h"
+#include "metric/MetricIntersection.h"
 #include "metric/MetricValidation.h"
 
 #include <chrono>
@@ -37,8 +37,8 @@ std::vector<Metric> randomMetrics(std::size_t n)
   return ms;
 }
 
-void grid(int n, const AnalyticMetric& field, std::vector<Vec3>& points, std::vector<Metric>& metrics,
-  std::vector<std::array<int, 2>>& edges)
+void grid(int n, const AnalyticMetric& field, std::vector<Vec3>& points,
+  std::vector<Metric>& metrics, std::vector<std::array<int, 2>>& edges)
 {
   auto id = [n](int i, int j, int k) { return (k * n + j) * n + i; };
   for (int k = 0; k < n; ++k)
@@ -47,9 +47,12 @@ void grid(int n, const AnalyticMetric& field, std::vector<Vec3>& points, std::ve
       {
         points.emplace_back(i / double(n - 1), j / double(n - 1), k / double(n - 1));
         metrics.push_back(field.at(points.back()));
-        if (i + 1 < n) edges.push_back({ id(i, j, k), id(i + 1, j, k) });
-        if (j + 1 < n) edges.push_back({ id(i, j, k), id(i, j + 1, k) });
-        if (k + 1 < n) edges.push_back({ id(i, j, k), id(i, j, k + 1) });
+        if (i + 1 < n)
+          edges.push_back({ id(i, j, k), id(i + 1, j, k) });
+        if (j + 1 < n)
+          edges.push_back({ id(i, j, k), id(i, j + 1, k) });
+        if (k + 1 < n)
+          edges.push_back({ id(i, j, k), id(i, j, k + 1) });
       }
 }
 
@@ -90,8 +93,10 @@ int main()
     raw.insert(raw.end(), m.m.begin(), m.m.end());
   std::vector<Metric> out;
   t = std::chrono::steady_clock::now();
-  const MetricValidationResult vr = convertMetrics(raw.data(), n, 6, MetricValidationOptions(), out);
-  std::printf("convertMetrics (6):      %7.1f ns/point (ok=%d)\n", 1e9 * seconds(t) / n, vr.ok ? 1 : 0);
+  const MetricValidationResult vr =
+    convertMetrics(raw.data(), n, 6, MetricValidationOptions(), out);
+  std::printf(
+    "convertMetrics (6):      %7.1f ns/point (ok=%d)\n", 1e9 * seconds(t) / n, vr.ok ? 1 : 0);
 
   for (double beta : { 1.3, 2.0 })
   {
@@ -101,9 +106,11 @@ int main()
     grid(41, AnalyticMetric(AnalyticMetricKind::Polar1), points, metrics, edges);
     t = std::chrono::steady_clock::now();
     const GradationResult gr = applyGradation(metrics, points, edges, beta);
-    std::printf("gradation polar-1 41^3 beta %.1f: %.3f s, %zu edges, %d sweeps, %zu/%zu points modified, "
-                "converged %d\n",
-      beta, seconds(t), edges.size(), gr.iterations, gr.modifiedPoints, points.size(), gr.converged ? 1 : 0);
+    std::printf(
+      "gradation polar-1 41^3 beta %.1f: %.3f s, %zu edges, %d sweeps, %zu/%zu points modified, "
+      "converged %d\n",
+      beta, seconds(t), edges.size(), gr.iterations, gr.modifiedPoints, points.size(),
+      gr.converged ? 1 : 0);
   }
   std::printf("(checksum %g)\n", sink);
   return 0;

@@ -44,7 +44,8 @@ TEST(AnalyticMetric, Polar1MatchesFormulaAndAxes)
   const double h0 = 0.001;
   const double h = 0.1;
   const AnalyticMetric f(AnalyticMetricKind::Polar1, h0, h);
-  const Vec3 points[4] = { Vec3(0.3, 0.4, 0.2), Vec3(0.5, 0.0, 0.9), Vec3(0.1, 0.8, 0.5), Vec3(0.9, 0.9, 0.0) };
+  const Vec3 points[4] = { Vec3(0.3, 0.4, 0.2), Vec3(0.5, 0.0, 0.9), Vec3(0.1, 0.8, 0.5),
+    Vec3(0.9, 0.9, 0.0) };
   for (const Vec3& p : points)
   {
     const double r = std::sqrt(p[0] * p[0] + p[1] * p[1]);
@@ -52,7 +53,8 @@ TEST(AnalyticMetric, Polar1MatchesFormulaAndAxes)
     const double hr = h0 + 2.0 * (h - h0) * std::abs(r - 0.5);
     Mat3 R;
     R << std::cos(t), -std::sin(t), 0, std::sin(t), std::cos(t), 0, 0, 0, 1;
-    const Mat3 expected = R * Vec3(1 / (hr * hr), 1 / (h * h), 1 / (h * h)).asDiagonal() * R.transpose();
+    const Mat3 expected =
+      R * Vec3(1 / (hr * hr), 1 / (h * h), 1 / (h * h)).asDiagonal() * R.transpose();
     const Metric m = f.at(p);
     const double scale = expected.cwiseAbs().maxCoeff();
     EXPECT_LT((m.matrix() - expected).cwiseAbs().maxCoeff(), 1e-13 * scale);
@@ -91,7 +93,8 @@ TEST(AnalyticMetric, Names)
   EXPECT_EQ(k, AnalyticMetricKind::Uniform);
   EXPECT_FALSE(parseAnalyticMetricKind("polar-2", k));
   EXPECT_EQ(k, AnalyticMetricKind::Uniform);
-  for (AnalyticMetricKind kind : { AnalyticMetricKind::Uniform, AnalyticMetricKind::CubeLinear, AnalyticMetricKind::Polar1 })
+  for (AnalyticMetricKind kind :
+    { AnalyticMetricKind::Uniform, AnalyticMetricKind::CubeLinear, AnalyticMetricKind::Polar1 })
   {
     AnalyticMetricKind back = AnalyticMetricKind::Uniform;
     EXPECT_TRUE(parseAnalyticMetricKind(analyticMetricName(kind), back));

@@ -1,8 +1,8 @@
 // Metric operators: interpolation, intersection, bounds, gradation.
 #include "metric/MetricBounds.h"
 #include "metric/MetricGradation.h"
-#include "metric/MetricIntersection.h"
 #include "metric/MetricInterpolation.h"
+#include "metric/MetricIntersection.h"
 
 #include <gtest/gtest.h>
 
@@ -49,6 +49,32 @@ std::vector<Metric> sampleMetrics()
 }
 
 } // namespace
+
+// ---------------------------------------------------------------- Metric.cxx accuracy fixes
+
+TEST(MetricAccuracy, DeterminantOfStronglyAnisotropicMetric)
+{
+  // Sizes 1e-4, 1, 10: det = 1e8 * 1 * 1e-2. The cofactor expansion was 1.6% off here.
+  const Metric m = Metric::fromSizes(Vec3(1e-4, 1.0, 10.0), rotation(2.2, Vec3(1, 0, 0.2)));
+  EXPECT_NEAR(m.determinant(), 1e6, 1e-5 * 1e6);
+  EXPECT_NEAR(Metric(4.0, 9.0, 1.0, 0, 0, 0).determinant(), 36.0, 1e-14);
+  EXPECT_NEAR(Metric(2.0, 2.0, 2.0, 1.0, 1.0, 1.0).determinant(), 4.0, 1e-14);
+  EXPECT_NEAR(Metric(1.0, 1.0, 1.0, 2.0, 0.0, 0.0).determinant(), -3.0, 1e-14); // indefinite
+}
+
+TEST(MetricAccuracy, RepeatedEigenvaluePair)
+{
+  // The closed-form solver gave 4e-7 relative error on this repeated pair.
+  // (The frame is the one applyBounds meets in MetricBounds.ClampsAnisotropy...)
+  const Mat3 R =
+    decompose(Metric::fromSizes(Vec3(0.001, 0.05, 1.0), rotation(1.2, Vec3(0, 1, 2)))).R;
+  const Metric m = Metric::fromEigen(Vec3(1e6, 1e4, 1e4), R);
+  const MetricEigen e = decompose(m);
+  EXPECT_NEAR(e.lambda[1], 1e4, 1e-9 * 1e4);
+  EXPECT_NEAR(e.lambda[2], 1e4, 1e-9 * 1e4);
+  EXPECT_GE(e.lambda[0], e.lambda[1]);
+  EXPECT_GE(e.lambda[1], e.lambda[2]);
+}
 
 // ---------------------------------------------------------------- interpolation
 
@@ -157,8 +183,7 @@ TEST(MetricIntersection, ContainsBothUnitBalls)
         const double bound = std::max(a.lengthSquared(v), b.lengthSquared(v));
         EXPECT_GE(m.lengthSquared(v), bound * (1.0 - 1e-9));
       }
-      // Not bigger than needed: det M <= det A * det B / min(det) ... use the tight bound
-      // det(A ∩ B) <= det A * max eigenvalue ratio; simplest check: symmetric result.
+      // Symmetric in its arguments (up to round-off).
       EXPECT_LT(maxRelativeDifference(m, intersect(b, a)), 1e-9);
     }
   }
@@ -198,7 +223,8 @@ TEST(MetricIntersection, CommutingDiagonalIsElementwiseMax)
   const Mat3 R = rotation(0.8, Vec3(1, 1, 1));
   const Metric ra = Metric::fromEigen(Vec3(100.0, 4.0, 1e6), R);
   const Metric rb = Metric::fromEigen(Vec3(1.0, 25.0, 1e2), R);
-  EXPECT_LT(maxRelativeDifference(intersect(ra, rb), Metric::fromEigen(Vec3(100.0, 25.0, 1e6), R)), 1e-10);
+  EXPECT_LT(
+    maxRelativeDifference(intersect(ra, rb), Metric::fromEigen(Vec3(100.0, 25.0, 1e6), R)), 1e-10);
 }
 
 TEST(MetricIntersection, NearlyEqualMetricsAreRobust)
@@ -295,11 +321,16 @@ void makeGrid(int n, std::vector<Vec3>& points, std::vector<std::array<int, 2>>&
       for (int i = 0; i < n; ++i)
       {
         points.emplace_back(i / double(n - 1), j / double(n - 1), k / double(n - 1));
-        if (i + 1 < n) edges.push_back({ id(i, j, k), id(i + 1, j, k) });
-        if (j + 1 < n) edges.push_back({ id(i, j, k), id(i, j + 1, k) });
-        if (k + 1 < n) edges.push_back({ id(i, j, k), id(i, j, k + 1) });
-        if (i + 1 < n && j + 1 < n) edges.push_back({ id(i, j, k), id(i + 1, j + 1, k) });
-        if (j + 1 < n && k + 1 < n) edges.push_back({ id(i, j, k), id(i, j + 1, k + 1) });
+        if (i + 1 < n)
+          edges.push_back({ id(i, j, k), id(i + 1, j, k) });
+        if (j + 1 < n)
+          edges.push_back({ id(i, j, k), id(i, j + 1, k) });
+        if (k + 1 < n)
+          edges.push_back({ id(i, j, k), id(i, j, k + 1) });
+        if (i + 1 < n && j + 1 < n)
+          edges.push_back({ id(i, j, k), id(i + 1, j + 1, k) });
+        if (j + 1 < n && k + 1 < n)
+          edges.push_back({ id(i, j, k), id(i, j + 1, k + 1) });
       }
 }
 
@@ -335,7 +366,8 @@ TEST(MetricGradation, IsotropicChainGrowsLinearly)
   {
     points.emplace_back(i * dx, 0.0, 0.0);
     metrics.push_back(Metric::isotropic(i == 10 ? 0.001 : 1.0));
-    if (i + 1 < n) edges.push_back({ i, i + 1 });
+    if (i + 1 < n)
+      edges.push_back({ i, i + 1 });
   }
   const GradationResult r = applyGradation(metrics, points, edges, beta);
   EXPECT_TRUE(r.converged);

@@ -103,7 +103,8 @@ TEST(MetricValidation, NonFiniteNamesPointAndComponents)
   v[17 * 6 + 2] = std::numeric_limits<double>::infinity();
   v[18 * 6 + 0] = std::numeric_limits<double>::quiet_NaN(); // later point: not reported
   std::vector<Metric> out;
-  const MetricValidationResult r = convertMetrics(v.data(), ms.size(), 6, MetricValidationOptions(), out);
+  const MetricValidationResult r =
+    convertMetrics(v.data(), ms.size(), 6, MetricValidationOptions(), out);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(out.empty());
   EXPECT_TRUE(contains(r.message, "point 17:")) << r.message;
@@ -120,7 +121,8 @@ TEST(MetricValidation, NonFiniteNamesPointAndComponents)
     append9(v9, m);
   }
   v9[5 * 9 + 3] = -std::numeric_limits<double>::infinity();
-  const MetricValidationResult r9 = convertMetrics(v9.data(), ms.size(), 9, MetricValidationOptions(), out);
+  const MetricValidationResult r9 =
+    convertMetrics(v9.data(), ms.size(), 9, MetricValidationOptions(), out);
   EXPECT_FALSE(r9.ok);
   EXPECT_TRUE(contains(r9.message, "point 5:")) << r9.message;
   EXPECT_TRUE(contains(r9.message, "YX = -inf")) << r9.message;
@@ -137,7 +139,8 @@ TEST(MetricValidation, AsymmetryBeyondToleranceFailsWithinIsSymmetrised)
   std::vector<double> slightly = v;
   slightly[3 * 9 + 1] *= 1.0 + 1e-9; // XY of point 3
   std::vector<Metric> out;
-  MetricValidationResult r = convertMetrics(slightly.data(), ms.size(), 9, MetricValidationOptions(), out);
+  MetricValidationResult r =
+    convertMetrics(slightly.data(), ms.size(), 9, MetricValidationOptions(), out);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.symmetrisedCount, 1u);
   EXPECT_DOUBLE_EQ(out[3][3], 0.5 * (slightly[3 * 9 + 1] + slightly[3 * 9 + 3]));
@@ -146,7 +149,8 @@ TEST(MetricValidation, AsymmetryBeyondToleranceFailsWithinIsSymmetrised)
   r = convertMetrics(v.data(), ms.size(), 9, MetricValidationOptions(), out);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(out.empty());
-  EXPECT_TRUE(contains(r.message, "point 17: tensor is not symmetric (|YZ-ZY| = 0.5 > ")) << r.message;
+  EXPECT_TRUE(contains(r.message, "point 17: tensor is not symmetric (|YZ-ZY| = 0.5 > "))
+    << r.message;
 }
 
 TEST(MetricValidation, IndefiniteFailsOrIsRepaired)
