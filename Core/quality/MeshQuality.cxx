@@ -213,6 +213,8 @@ QualitySummary summarise(const MeshQualityResult& r, std::size_t numPoints, cons
   {
     s.complexity += std::abs(r.cells.metricVolume[t]);
     below += r.cells.meanRatio[t] < 0.1 ? 1 : 0;
+    // Metric volume has the sign of V (the metrics are SPD).
+    s.invertedTets += r.cells.metricVolume[t] > 0.0 ? 0 : 1;
   }
   s.edgesInBand = fraction(inBand, s.edges);
   s.alignedEdgeFraction = fraction(aligned, s.edges);
