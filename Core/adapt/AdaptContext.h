@@ -1,0 +1,76 @@
+/// \file AdaptContext.h
+/// \brief Shared state of one adaptation run (mesh, boundary, metric field, options, stats)
+/// and the local measures every operator uses.
+///
+/// Local quality is the UGAWG mean ratio (the measure the output is judged by):
+///   Q = (V sqrt(det M_max) / V_eq)^(2/3) / ((1/6) sum_e v_e^T M_max v_e),
+/// M_max the vertex metric of largest determinant, V_eq = 1/(6 sqrt 2); 0 when the tet is not
+/// certainly positive (robust orientation). Edge length is the UGAWG formula.
+#pragma once
+
+#include "adapt/AdaptOptions.h"
+#include "adapt/AdaptStats.h"
+#include "adapt/BoundaryModel.h"
+#include "adapt/MutableTetMesh.h"
+#include "common/Progress.h"
+#include "metric/MetricField.h"
+
+namespace metricalign
+{
+
+class AdaptContext
+{
+public:
+  AdaptContext(MutableTetMesh& m, BoundaryModel& b, const MetricField& f, const AdaptOptions& o,
+    AdaptStats& s, ProgressObserver& p)
+    : mesh(m)
+    , boundary(b)
+    , field(f)
+    , options(o)
+    , stats(s)
+    , progress(p)
+  {
+  }
+
+  MutableTetMesh& mesh;
+  BoundaryModel& boundary;
+  const MetricField& field;
+  const AdaptOptions& options;
+  AdaptStats& stats;
+  ProgressObserver& progress;
+  const char* stage = "";
+  std::size_t maxVertices = 0;
+
+  Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
+
+  /// Throws AbortedError when the observer asks to stop (checked every 64 calls).
+  void poll()
+  {
+    if ((++pollCount & 63u) == 0 && progress.shouldAbort())
+    {
+      throw AbortedError{ stage };
+    }
+  }
+
+  /// Mean ratio of the tet with vertex ids v (0 if not certainly positive).
+  double quality(const std::array<int, 4>& v) const;
+  /// Same, with vertex `moved` at position p with metric m (for trial moves).
+  double quality(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
+  /// Mean ratio from explicit positions/metrics.
+  static double quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
+    const std::array<double, 4>& sqrtDet);
+  /// UGAWG metric length of edge (a, b).
+  double edgeLength(int a, int b) const;
+  /// Metric length between a point with metric m and vertex b.
+  double distance(const Vec3& p, const Metric& m, int b) const;
+
+  /// Tag of a boundary vertex (from a tagged face of its ball), -1 if none.
+  int surfaceTag(int v);
+
+private:
+  int hint = -1;
+  unsigned pollCount = 0;
+  std::vector<int> scratch;
+};
+
+} // namespace metricalign

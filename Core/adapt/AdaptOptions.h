@@ -1,0 +1,46 @@
+/// \file AdaptOptions.h
+/// \brief Options of the metric-aligned tetrahedral mesh generator (documented defaults).
+#pragma once
+
+namespace metricalign
+{
+
+/// How new volume points are placed from the front (see PointPlacement.h).
+enum class PointPlacement
+{
+  Standard,  ///< ideal point along the front face's metric normal, at unit-tet height
+  Aligned,   ///< same height, along the principal direction nearest that normal
+  Orthogonal ///< right-angle advancing point: unit steps along the principal directions
+};
+
+struct AdaptOptions
+{
+  PointPlacement placement = PointPlacement::Orthogonal;
+  /// Boundary edges whose faces' normals differ by more than this are ridges [0, 180] deg.
+  double featureAngleDeg = 30.0;
+  /// Freeze the input boundary surface (no boundary point added, moved or removed).
+  bool keepInputBoundary = false;
+  /// Optimisation cycles (split / collapse / swap / smooth) after placement [0, 100].
+  int maxIterations = 10;
+  /// Refuse when the predicted output (8.49 x integral of sqrt det M) exceeds this...
+  double maxPredictedTets = 1e8;
+  /// ...unless this is set.
+  bool allowLargeOutput = false;
+  /// Worker threads. The engine is sequential today: values > 1 are accepted and ignored,
+  /// so output never depends on it.
+  int threads = 1;
+  /// Seed for any tie-breaking perturbation (the engine is deterministic for a given seed;
+  /// it currently uses no randomness, so the seed does not change the output).
+  unsigned seed = 0;
+  /// Metric-space vertex smoothing during optimisation.
+  bool smooth = true;
+  /// Candidates closer than this (metric length) to an existing point are not inserted.
+  double minPointDistance = 0.7;
+  /// Lattice spacing of orthogonal placement, in metric units (0.8 puts the axis edge,
+  /// face and body diagonals of a Kuhn-split lattice all in [1/sqrt2, sqrt2]).
+  double orthogonalSpacing = 0.8;
+  /// Hard cap on vertices created, relative to the predicted count (no runaway).
+  double vertexCapFactor = 8.0;
+};
+
+} // namespace metricalign

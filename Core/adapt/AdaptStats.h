@@ -1,0 +1,45 @@
+/// \file AdaptStats.h
+/// \brief What the adapter did: time per stage, operation counts, targets not met.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace metricalign
+{
+
+struct AdaptStats
+{
+  /// (stage name, wall seconds), in execution order.
+  std::vector<std::pair<std::string, double>> stageSeconds;
+  double totalSeconds = 0.0;
+  std::size_t inputVertices = 0;
+  std::size_t inputTets = 0;
+  std::size_t vertices = 0;
+  std::size_t tets = 0;
+  std::size_t inserted = 0;        ///< volume points inserted by placement
+  std::size_t rejectedTooClose = 0; ///< placement candidates refused: too close
+  std::size_t rejectedOutside = 0;  ///< placement candidates refused: outside / not insertable
+  std::size_t split = 0;
+  std::size_t collapsed = 0;
+  std::size_t swapped = 0;
+  std::size_t smoothed = 0;
+  std::size_t ridgeEdges = 0;
+  std::size_t corners = 0;
+  int iterations = 0;
+  double predictedTets = 0.0;
+  double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2] (adapter's own count)
+  double minQuality = 0.0;
+  double meanQuality = 0.0;
+  double minEdgeLength = 0.0;
+  double maxEdgeLength = 0.0;
+  /// Which target was not met and where (coordinates of the worst element).
+  std::vector<std::string> targetsNotMet;
+
+  double secondsOf(const std::string& stage) const;
+  std::string toJson() const;
+};
+
+} // namespace metricalign

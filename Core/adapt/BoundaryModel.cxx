@@ -1,0 +1,409 @@
+#include "adapt/BoundaryModel.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace metricalign
+{
+
+Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double l2 = ab.squaredNorm();
+  if (!(l2 > 0.0))
+  {
+    return a;
+  }
+  const double t = std::clamp((p - a).dot(ab) / l2, 0.0, 1.0);
+  return a + t * ab;
+}
+
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  // Region tests on the barycentric coordinates (vertex, edge and face regions).
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0)
+  {
+    return a;
+  }
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3)
+  {
+    return b;
+  }
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0)
+  {
+    return a + (d1 / (d1 - d3)) * ab;
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6)
+  {
+    return c;
+  }
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0)
+  {
+    return a + (d2 / (d2 - d6)) * ac;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+  {
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  }
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
+  const std::vector<std::array<int, 3>>* faces, const std::vector<int>* tags)
+{
+  struct BFace
+  {
+    std::array<int, 3> v;
+    Vec3 normal;
+    int tet;
+    int local;
+    int otherTet;
+    int otherLocal;
+    int tag;
+  };
+  std::vector<BFace> bf;
+  const int nt = static_cast<int>(mesh.tets.size());
+  for (int t = 0; t < nt; ++t)
+  {
+    if (!mesh.alive(t))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int n = mesh.neighbours[t][i];
+      const bool boundary = n < 0;
+      const bool interface = n >= 0 && mesh.region[n] != mesh.region[t] && t < n;
+      if (!boundary && !interface)
+      {
+        continue;
+      }
+      std::array<int, 3> f{};
+      int k = 0;
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j != i)
+        {
+          f[k++] = mesh.tets[t][j];
+        }
+      }
+      const Vec3& p0 = mesh.points[f[0]];
+      Vec3 nrm = (mesh.points[f[1]] - p0).cross(mesh.points[f[2]] - p0);
+      if (nrm.dot(mesh.points[mesh.tets[t][i]] - p0) > 0)
+      {
+        nrm = -nrm;
+      }
+      const double len = nrm.norm();
+      if (len > 0)
+      {
+        nrm /= len;
+      }
+      int ol = -1;
+      if (n >= 0)
+      {
+        for (int j = 0; j < 4; ++j)
+        {
+          if (mesh.neighbours[n][j] == t)
+          {
+            ol = j;
+          }
+        }
+      }
+      bf.push_back({ f, nrm, t, i, n, ol, -1 });
+    }
+  }
+  // Input tags by sorted vertex triple.
+  std::map<std::array<int, 3>, int> inputTag;
+  int maxTag = -1;
+  if (faces && tags && faces->size() == tags->size())
+  {
+    for (std::size_t k = 0; k < faces->size(); ++k)
+    {
+      const auto& f = (*faces)[k];
+      inputTag[sortedKey(f[0], f[1], f[2])] = (*tags)[k];
+      maxTag = std::max(maxTag, (*tags)[k]);
+    }
+    for (BFace& f : bf)
+    {
+      auto it = inputTag.find(sortedKey(f.v[0], f.v[1], f.v[2]));
+      if (it != inputTag.end())
+      {
+        f.tag = it->second;
+      }
+    }
+  }
+  // Edge -> boundary faces.
+  std::vector<std::pair<std::uint64_t, int>> edgeFaces;
+  edgeFaces.reserve(bf.size() * 3);
+  for (std::size_t k = 0; k < bf.size(); ++k)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      edgeFaces.push_back({ edgeKey(bf[k].v[e], bf[k].v[(e + 1) % 3]), static_cast<int>(k) });
+    }
+  }
+  std::sort(edgeFaces.begin(), edgeFaces.end());
+  const double cosFeature = std::cos(featureAngleDeg * M_PI / 180.0);
+  ridgeEdges.clear();
+  std::vector<std::vector<int>> faceNbr(bf.size());
+  for (std::size_t s = 0; s < edgeFaces.size();)
+  {
+    std::size_t e = s + 1;
+    while (e < edgeFaces.size() && edgeFaces[e].first == edgeFaces[s].first)
+    {
+      ++e;
+    }
+    bool ridge = e - s != 2;
+    if (!ridge)
+    {
+      const BFace& f1 = bf[edgeFaces[s].second];
+      const BFace& f2 = bf[edgeFaces[s + 1].second];
+      ridge = f1.normal.dot(f2.normal) < cosFeature || f1.tag != f2.tag;
+      if (!ridge)
+      {
+        faceNbr[edgeFaces[s].second].push_back(edgeFaces[s + 1].second);
+        faceNbr[edgeFaces[s + 1].second].push_back(edgeFaces[s].second);
+      }
+    }
+    if (ridge)
+    {
+      ridgeEdges.insert(edgeFaces[s].first);
+    }
+    s = e;
+  }
+  // Patches: untagged faces get connected-component ids past the input tags.
+  int nextTag = maxTag + 1;
+  for (std::size_t k = 0; k < bf.size(); ++k)
+  {
+    if (bf[k].tag >= 0)
+    {
+      continue;
+    }
+    std::vector<int> stack{ static_cast<int>(k) };
+    bf[k].tag = nextTag;
+    while (!stack.empty())
+    {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int g : faceNbr[f])
+      {
+        if (bf[g].tag < 0)
+        {
+          bf[g].tag = nextTag;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++nextTag;
+  }
+  // Write tags on both sides, store geometry.
+  tris.clear();
+  triTag.clear();
+  for (const BFace& f : bf)
+  {
+    mesh.faceTag[f.tet][f.local] = f.tag;
+    if (f.otherTet >= 0)
+    {
+      mesh.faceTag[f.otherTet][f.otherLocal] = f.tag;
+    }
+    tris.push_back({ { mesh.points[f.v[0]], mesh.points[f.v[1]], mesh.points[f.v[2]] } });
+    triTag.push_back(f.tag);
+    for (int j = 0; j < 3; ++j)
+    {
+      mesh.kind[f.v[j]] = VertexKind::Surface;
+    }
+  }
+  // Ridge vertices and corners.
+  std::vector<std::vector<int>> ridgeNbr(mesh.points.size());
+  std::vector<std::uint64_t> sortedRidges(ridgeEdges.begin(), ridgeEdges.end());
+  std::sort(sortedRidges.begin(), sortedRidges.end());
+  segs.clear();
+  for (std::uint64_t key : sortedRidges)
+  {
+    const int a = static_cast<int>(key >> 32);
+    const int b = static_cast<int>(key & 0xffffffffu);
+    ridgeNbr[a].push_back(b);
+    ridgeNbr[b].push_back(a);
+    segs.push_back({ { mesh.points[a], mesh.points[b] } });
+  }
+  corners.clear();
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  {
+    const auto& r = ridgeNbr[v];
+    if (r.empty())
+    {
+      continue;
+    }
+    bool corner = r.size() != 2;
+    if (!corner)
+    {
+      const Vec3 d1 = (mesh.points[v] - mesh.points[r[0]]).normalized();
+      const Vec3 d2 = (mesh.points[r[1]] - mesh.points[v]).normalized();
+      corner = d1.dot(d2) < cosFeature;
+    }
+    mesh.kind[v] = corner ? VertexKind::Corner : VertexKind::Ridge;
+    if (corner)
+    {
+      corners.push_back(static_cast<int>(v));
+    }
+  }
+  buildGrid();
+}
+
+void BoundaryModel::buildGrid()
+{
+  const std::size_t n = tris.size() + segs.size();
+  lo = Vec3::Constant(std::numeric_limits<double>::max());
+  hi = -lo;
+  for (const auto& t : tris)
+  {
+    for (const Vec3& p : t)
+    {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  if (tris.empty())
+  {
+    lo = hi = Vec3::Zero();
+  }
+  const Vec3 ext = (hi - lo).cwiseMax(Vec3::Constant(1e-12));
+  const double vol = ext[0] * ext[1] * ext[2];
+  cell = std::cbrt(vol / std::max<double>(1.0, static_cast<double>(n)));
+  cell = std::max(cell, ext.maxCoeff() / 256.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    dims[k] = std::max(1, std::min(256, static_cast<int>(std::ceil(ext[k] / cell))));
+  }
+  const std::size_t ncell = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+  cellStart.assign(ncell + 1, 0);
+  auto cellRange = [&](const Vec3& a, const Vec3& b, std::array<int, 3>& c0, std::array<int, 3>& c1) {
+    for (int k = 0; k < 3; ++k)
+    {
+      c0[k] = std::clamp(static_cast<int>(std::floor((a[k] - lo[k]) / cell)), 0, dims[k] - 1);
+      c1[k] = std::clamp(static_cast<int>(std::floor((b[k] - lo[k]) / cell)), 0, dims[k] - 1);
+    }
+  };
+  auto forPrim = [&](auto&& fn) {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      Vec3 a, b;
+      if (i < tris.size())
+      {
+        a = tris[i][0].cwiseMin(tris[i][1]).cwiseMin(tris[i][2]);
+        b = tris[i][0].cwiseMax(tris[i][1]).cwiseMax(tris[i][2]);
+      }
+      else
+      {
+        const auto& s = segs[i - tris.size()];
+        a = s[0].cwiseMin(s[1]);
+        b = s[0].cwiseMax(s[1]);
+      }
+      std::array<int, 3> c0{}, c1{};
+      cellRange(a, b, c0, c1);
+      for (int z = c0[2]; z <= c1[2]; ++z)
+        for (int y = c0[1]; y <= c1[1]; ++y)
+          for (int x = c0[0]; x <= c1[0]; ++x)
+            fn(static_cast<std::size_t>(x + dims[0] * (y + dims[1] * z)), static_cast<int>(i));
+    }
+  };
+  forPrim([&](std::size_t c, int) { ++cellStart[c + 1]; });
+  for (std::size_t c = 0; c < ncell; ++c)
+  {
+    cellStart[c + 1] += cellStart[c];
+  }
+  cellItems.assign(static_cast<std::size_t>(cellStart[ncell]), 0);
+  std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
+  forPrim([&](std::size_t c, int i) { cellItems[fill[c]++] = i; });
+}
+
+template <class Dist>
+Vec3 BoundaryModel::nearest(const Vec3& p, bool segments, Dist dist) const
+{
+  std::array<int, 3> c{};
+  for (int k = 0; k < 3; ++k)
+  {
+    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - lo[k]) / cell)), 0, dims[k] - 1);
+  }
+  double best = std::numeric_limits<double>::max();
+  Vec3 bestPoint = p;
+  const int maxRing = std::max(dims[0], std::max(dims[1], dims[2]));
+  for (int ring = 0; ring <= maxRing; ++ring)
+  {
+    for (int z = c[2] - ring; z <= c[2] + ring; ++z)
+      for (int y = c[1] - ring; y <= c[1] + ring; ++y)
+        for (int x = c[0] - ring; x <= c[0] + ring; ++x)
+        {
+          if (x < 0 || y < 0 || z < 0 || x >= dims[0] || y >= dims[1] || z >= dims[2])
+          {
+            continue;
+          }
+          if (std::max({ std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2]) }) != ring)
+          {
+            continue;
+          }
+          const std::size_t id = static_cast<std::size_t>(x + dims[0] * (y + dims[1] * z));
+          for (int k = cellStart[id]; k < cellStart[id + 1]; ++k)
+          {
+            const int item = cellItems[k];
+            const bool isSeg = item >= static_cast<int>(tris.size());
+            if (isSeg != segments)
+            {
+              continue;
+            }
+            Vec3 q;
+            if (dist(item, q))
+            {
+              const double d = (q - p).squaredNorm();
+              if (d < best)
+              {
+                best = d;
+                bestPoint = q;
+              }
+            }
+          }
+        }
+    // Everything within `ring` cells of p's cell has been seen.
+    if (best < std::numeric_limits<double>::max() && std::sqrt(best) <= ring * cell)
+    {
+      break;
+    }
+  }
+  return bestPoint;
+}
+
+Vec3 BoundaryModel::projectToSurface(const Vec3& p, int tag) const
+{
+  return nearest(p, false, [&](int item, Vec3& q) {
+    if (triTag[item] != tag)
+    {
+      return false;
+    }
+    q = closestPointOnTriangle(p, tris[item][0], tris[item][1], tris[item][2]);
+    return true;
+  });
+}
+
+Vec3 BoundaryModel::projectToRidge(const Vec3& p) const
+{
+  const int offset = static_cast<int>(tris.size());
+  return nearest(p, true, [&](int item, Vec3& q) {
+    const auto& s = segs[item - offset];
+    q = closestPointOnSegment(p, s[0], s[1]);
+    return true;
+  });
+}
+
+} // namespace metricalign

@@ -1,0 +1,82 @@
+/// \file BoundaryModel.h
+/// \brief The input boundary (geometry kept for projection), its patches, ridges and corners.
+///
+/// Boundary faces are faces of one tet (domain boundary) and faces between two regions
+/// (interfaces). Ridges: boundary edges whose two faces' normals differ by more than the
+/// feature angle, edges between faces of different tags, and edges with other than two
+/// boundary faces (non-manifold edges, interface junctions). Corners: vertices with a number
+/// of ridge edges other than 0 or 2, or where two ridge edges turn by more than the feature
+/// angle. Tags: the input boundary-face tags when given, else the connected components of the
+/// boundary separated by ridges. Projection returns the nearest point of the input surface of
+/// one tag, or of the input ridge polylines, through a uniform grid of primitives.
+#pragma once
+
+#include "adapt/MutableTetMesh.h"
+
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+namespace metricalign
+{
+
+/// Key of an undirected edge.
+inline std::uint64_t edgeKey(int a, int b)
+{
+  if (a > b)
+  {
+    std::swap(a, b);
+  }
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+class BoundaryModel
+{
+public:
+  /// Classifies the boundary of `mesh` (sets mesh.faceTag and mesh.kind). `faces`/`tags`
+  /// (optional) are input tags of boundary faces by vertex ids.
+  void build(MutableTetMesh& mesh, double featureAngleDeg, const std::vector<std::array<int, 3>>* faces,
+    const std::vector<int>* tags);
+
+  /// Nearest point of the input surface carrying `tag`.
+  Vec3 projectToSurface(const Vec3& p, int tag) const;
+  /// Nearest point of the input ridges.
+  Vec3 projectToRidge(const Vec3& p) const;
+
+  bool isRidgeEdge(int a, int b) const { return ridgeEdges.count(edgeKey(a, b)) > 0; }
+  void addRidgeEdge(int a, int b) { ridgeEdges.insert(edgeKey(a, b)); }
+  void removeRidgeEdge(int a, int b) { ridgeEdges.erase(edgeKey(a, b)); }
+
+  std::size_t ridgeEdgeCount() const { return ridgeEdges.size(); }
+  std::size_t cornerCount() const { return corners.size(); }
+  const std::vector<int>& cornerVertices() const { return corners; }
+  /// Input boundary triangles and their tags (the geometry).
+  const std::vector<std::array<Vec3, 3>>& triangles() const { return tris; }
+  /// Diagonal of the boundary's bounding box.
+  double diagonal() const { return (hi - lo).norm(); }
+
+private:
+  std::vector<std::array<Vec3, 3>> tris;
+  std::vector<int> triTag;
+  std::vector<std::array<Vec3, 2>> segs;
+  std::unordered_set<std::uint64_t> ridgeEdges;
+  std::vector<int> corners;
+
+  // Uniform grid of primitives (triangles then segments, segment ids offset by tris.size()).
+  Vec3 lo{ 0, 0, 0 };
+  Vec3 hi{ 0, 0, 0 };
+  double cell = 1.0;
+  std::array<int, 3> dims{ { 1, 1, 1 } };
+  std::vector<int> cellStart;
+  std::vector<int> cellItems;
+  void buildGrid();
+  template <class Dist>
+  Vec3 nearest(const Vec3& p, bool segments, Dist dist) const;
+};
+
+/// Closest point to p on triangle (a, b, c).
+Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+/// Closest point to p on segment (a, b).
+Vec3 closestPointOnSegment(const Vec3& p, const Vec3& a, const Vec3& b);
+
+} // namespace metricalign

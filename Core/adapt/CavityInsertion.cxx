@@ -1,0 +1,263 @@
+#include "adapt/CavityInsertion.h"
+
+#include "adapt/Predicates.h"
+
+#include <algorithm>
+
+namespace metricalign
+{
+
+int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start)
+{
+  int t = start;
+  if (t < 0 || t >= static_cast<int>(mesh.tets.size()) || !mesh.alive(t))
+  {
+    return -1;
+  }
+  // Visibility walk; the rotating first face breaks cycles in non-Delaunay meshes.
+  const int maxSteps = 100000;
+  for (int step = 0; step < maxSteps; ++step)
+  {
+    const auto& v = mesh.tets[t];
+    int next = -2;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int i = (k + step) & 3;
+      std::array<Vec3, 4> q{ { mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]] } };
+      q[i] = p;
+      if (orient3dSign(q[0], q[1], q[2], q[3]) < 0)
+      {
+        next = mesh.neighbours[t][i];
+        break;
+      }
+    }
+    if (next == -2)
+    {
+      return t;
+    }
+    if (next < 0)
+    {
+      return -1;
+    }
+    t = next;
+  }
+  return -1;
+}
+
+namespace
+{
+bool inMetricSphere(const MutableTetMesh& mesh, int t, const Vec3& p, const Mat3& M)
+{
+  const auto& v = mesh.tets[t];
+  const Vec3& x0 = mesh.points[v[0]];
+  Mat3 A;
+  Vec3 rhs;
+  for (int k = 1; k < 4; ++k)
+  {
+    const Vec3 u = mesh.points[v[k]] - x0;
+    const Vec3 Mu = M * u;
+    A.row(k - 1) = 2.0 * Mu.transpose();
+    rhs[k - 1] = u.dot(Mu);
+  }
+  const double det = A.determinant();
+  if (!(std::abs(det) > 0.0))
+  {
+    return false;
+  }
+  const Vec3 c = A.inverse() * rhs; // c - x0
+  const Vec3 d = (p - x0) - c;
+  return d.dot(M * d) < c.dot(M * c);
+}
+} // namespace
+
+InsertStatus insertPoint(
+  AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex, std::vector<int>* newTets)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const int t0 = locatePoint(mesh, p, start);
+  if (t0 < 0)
+  {
+    return InsertStatus::Outside;
+  }
+  const Metric m = ctx.metricAt(p);
+  // Cheap rejection on the containing tet first.
+  for (int i = 0; i < 4; ++i)
+  {
+    if (ctx.distance(p, m, mesh.tets[t0][i]) < minDistance)
+    {
+      return InsertStatus::TooClose;
+    }
+  }
+  const Mat3 M = m.matrix();
+  std::vector<int> cavity{ t0 };
+  const unsigned s = mesh.nextStamp();
+  mesh.tetStamp[t0] = s;
+  const std::size_t maxCavity = 4000;
+  for (std::size_t k = 0; k < cavity.size() && cavity.size() < maxCavity; ++k)
+  {
+    const int t = cavity[k];
+    for (int i = 0; i < 4; ++i)
+    {
+      const int n = mesh.neighbours[t][i];
+      if (n < 0 || mesh.faceTag[t][i] >= 0 || mesh.tetStamp[n] == s)
+      {
+        continue;
+      }
+      mesh.tetStamp[n] = s;
+      if (inMetricSphere(mesh, n, p, M))
+      {
+        cavity.push_back(n);
+      }
+    }
+  }
+  // Shrink until star-shaped and vertex-preserving.
+  std::vector<char> inCav;
+  for (int round = 0; round < 100; ++round)
+  {
+    const unsigned cs = mesh.nextStamp();
+    for (int t : cavity)
+    {
+      mesh.tetStamp[t] = cs;
+    }
+    int bad = -1;
+    std::vector<int> faceVerts;
+    for (int t : cavity)
+    {
+      for (int i = 0; i < 4 && bad < 0; ++i)
+      {
+        const int n = mesh.neighbours[t][i];
+        if (n >= 0 && mesh.tetStamp[n] == cs)
+        {
+          continue;
+        }
+        std::array<Vec3, 4> q{ { mesh.points[mesh.tets[t][0]], mesh.points[mesh.tets[t][1]],
+          mesh.points[mesh.tets[t][2]], mesh.points[mesh.tets[t][3]] } };
+        q[i] = p;
+        if (!isPositiveTet(q[0], q[1], q[2], q[3]))
+        {
+          bad = t;
+        }
+        for (int j = 0; j < 4; ++j)
+        {
+          if (j != i)
+          {
+            faceVerts.push_back(mesh.tets[t][j]);
+          }
+        }
+      }
+      if (bad >= 0)
+      {
+        break;
+      }
+    }
+    if (bad < 0)
+    {
+      // Every vertex of the cavity must remain on its boundary.
+      std::sort(faceVerts.begin(), faceVerts.end());
+      for (int t : cavity)
+      {
+        for (int j = 0; j < 4 && bad < 0; ++j)
+        {
+          if (!std::binary_search(faceVerts.begin(), faceVerts.end(), mesh.tets[t][j]))
+          {
+            bad = t;
+          }
+        }
+        if (bad >= 0)
+        {
+          break;
+        }
+      }
+    }
+    if (bad < 0)
+    {
+      break;
+    }
+    if (bad == t0)
+    {
+      return InsertStatus::Failed;
+    }
+    cavity.erase(std::find(cavity.begin(), cavity.end(), bad));
+    // Keep the cavity connected to t0.
+    const unsigned rs = mesh.nextStamp();
+    for (int t : cavity)
+    {
+      mesh.tetStamp[t] = rs;
+    }
+    const unsigned vs = mesh.nextStamp();
+    std::vector<int> kept{ t0 };
+    mesh.tetStamp[t0] = vs;
+    for (std::size_t k = 0; k < kept.size(); ++k)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const int n = mesh.neighbours[kept[k]][i];
+        if (n >= 0 && mesh.tetStamp[n] == rs && mesh.faceTag[kept[k]][i] < 0)
+        {
+          mesh.tetStamp[n] = vs;
+          kept.push_back(n);
+        }
+      }
+    }
+    cavity.swap(kept);
+    if (round == 99)
+    {
+      return InsertStatus::Failed;
+    }
+  }
+  // Too close to any cavity vertex?
+  const unsigned fs = mesh.nextStamp();
+  for (int t : cavity)
+  {
+    mesh.tetStamp[t] = fs;
+  }
+  std::vector<NewTet> added;
+  for (int t : cavity)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const int n = mesh.neighbours[t][i];
+      if (n >= 0 && mesh.tetStamp[n] == fs)
+      {
+        continue;
+      }
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j != i && ctx.distance(p, m, mesh.tets[t][j]) < minDistance)
+        {
+          return InsertStatus::TooClose;
+        }
+      }
+      NewTet nt{ mesh.tets[t], mesh.region[t] };
+      nt.v[i] = -2; // placeholder for the new vertex
+      added.push_back(nt);
+    }
+  }
+  const int pv = mesh.addVertex(p, m, VertexKind::Interior);
+  for (NewTet& nt : added)
+  {
+    for (int& v : nt.v)
+    {
+      if (v == -2)
+      {
+        v = pv;
+      }
+    }
+  }
+  if (!mesh.replace(cavity, added))
+  {
+    mesh.popVertex();
+    return InsertStatus::Failed;
+  }
+  if (newVertex)
+  {
+    *newVertex = pv;
+  }
+  if (newTets)
+  {
+    mesh.ball(pv, *newTets);
+  }
+  return InsertStatus::Inserted;
+}
+
+} // namespace metricalign

@@ -1,0 +1,35 @@
+/// \file CavityInsertion.h
+/// \brief Point location by a visibility walk, and metric Delaunay (Bowyer-Watson) insertion
+/// of an interior point.
+///
+/// Cavity: the tets whose circumsphere in the metric M(p) of the new point contains p,
+/// grown from the containing tet across untagged faces only (the cavity never crosses the
+/// boundary or a region interface). Circumcentre c of tet (x0..x3) in metric M solves
+///   2 (x_k - x0)^T M (c - x0) = (x_k - x0)^T M (x_k - x0),  k = 1..3,
+/// and p is inside when (p - c)^T M (p - c) < (x0 - c)^T M (x0 - c). The cavity is then shrunk
+/// until it is star-shaped from p (every new tet certainly positive) and keeps every vertex.
+/// A point within `minDistance` (metric) of a cavity vertex is refused.
+#pragma once
+
+#include "adapt/AdaptContext.h"
+
+namespace metricalign
+{
+
+/// Why an insertion was refused.
+enum class InsertStatus
+{
+  Inserted,
+  Outside,  ///< not located inside the domain
+  TooClose, ///< within minDistance of an existing point
+  Failed    ///< no valid star-shaped cavity
+};
+
+/// Tet containing p (walk from `start`), or -1 if the walk leaves the domain.
+int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start);
+
+/// Inserts interior point p; `start` is a tet near p. On success *newVertex is its id.
+InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
+  std::vector<int>* newTets = nullptr);
+
+} // namespace metricalign

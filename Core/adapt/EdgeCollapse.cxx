@@ -1,0 +1,208 @@
+#include "adapt/EdgeCollapse.h"
+
+#include <algorithm>
+
+namespace metricalign
+{
+
+namespace
+{
+/// Vertices joined to v by an edge of a tagged face of its ball.
+void boundaryNeighbours(MutableTetMesh& mesh, const std::vector<int>& ballOfV, int v, std::vector<int>& out)
+{
+  out.clear();
+  for (int t : ballOfV)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      if (mesh.faceTag[t][i] < 0 || mesh.tets[t][i] == v)
+      {
+        continue;
+      }
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j != i && mesh.tets[t][j] != v)
+        {
+          out.push_back(mesh.tets[t][j]);
+        }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+} // namespace
+
+bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b)
+{
+  const MutableTetMesh& mesh = ctx.mesh;
+  const VertexKind ka = mesh.kind[a];
+  if (ka == VertexKind::Interior)
+  {
+    return true;
+  }
+  if (ctx.options.keepInputBoundary || ka == VertexKind::Corner)
+  {
+    return false;
+  }
+  if (ka == VertexKind::Ridge)
+  {
+    return ctx.boundary.isRidgeEdge(a, b);
+  }
+  // Surface: b on the boundary and ab a boundary edge (checked with the faces later).
+  return mesh.kind[b] != VertexKind::Interior && !ctx.boundary.isRidgeEdge(a, b);
+}
+
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  if (!collapseAllowedByBoundary(ctx, a, b))
+  {
+    return false;
+  }
+  std::vector<int> ballA, ballB, nbA, nbB, shellVerts;
+  mesh.ball(a, ballA);
+  std::vector<NewTet> added;
+  added.reserve(ballA.size());
+  bool boundaryEdge = false;
+  for (int t : ballA)
+  {
+    const int lb = mesh.localIndex(t, b);
+    if (lb >= 0)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        const int v = mesh.tets[t][i];
+        if (v != a && v != b)
+        {
+          shellVerts.push_back(v);
+          if (mesh.faceTag[t][i] >= 0)
+          {
+            boundaryEdge = true;
+          }
+        }
+      }
+      continue;
+    }
+    NewTet nt{ mesh.tets[t], mesh.region[t] };
+    nt.v[mesh.localIndex(t, a)] = b;
+    if (ctx.quality(nt.v) <= minQuality)
+    {
+      return false;
+    }
+    added.push_back(nt);
+  }
+  if (shellVerts.empty())
+  {
+    return false;
+  }
+  if (mesh.kind[a] != VertexKind::Interior && !boundaryEdge)
+  {
+    return false;
+  }
+  std::sort(shellVerts.begin(), shellVerts.end());
+  shellVerts.erase(std::unique(shellVerts.begin(), shellVerts.end()), shellVerts.end());
+  // Link condition on vertices.
+  mesh.vertexNeighbours(a, nbA);
+  mesh.vertexNeighbours(b, nbB);
+  std::vector<int> common;
+  std::set_intersection(nbA.begin(), nbA.end(), nbB.begin(), nbB.end(), std::back_inserter(common));
+  if (common != shellVerts)
+  {
+    return false;
+  }
+  // New edges from b must not be too long.
+  for (int v : nbA)
+  {
+    if (v != b && !std::binary_search(shellVerts.begin(), shellVerts.end(), v))
+    {
+      if (metricalign::edgeLength(mesh.metrics[b], mesh.metrics[v], mesh.points[v] - mesh.points[b]) > maxLength)
+      {
+        return false;
+      }
+    }
+  }
+  if (mesh.kind[a] != VertexKind::Interior)
+  {
+    // Link condition on the boundary surface.
+    mesh.ball(b, ballB);
+    boundaryNeighbours(mesh, ballA, a, nbA);
+    boundaryNeighbours(mesh, ballB, b, nbB);
+    common.clear();
+    std::set_intersection(nbA.begin(), nbA.end(), nbB.begin(), nbB.end(), std::back_inserter(common));
+    std::vector<int> apexes;
+    for (int t : ballA)
+    {
+      if (mesh.localIndex(t, b) < 0)
+      {
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const int v = mesh.tets[t][i];
+        if (v != a && v != b && mesh.faceTag[t][i] >= 0)
+        {
+          // The face opposite v contains a and b: its apex is the fourth vertex.
+          for (int j = 0; j < 4; ++j)
+          {
+            const int w = mesh.tets[t][j];
+            if (j != i && w != a && w != b)
+            {
+              apexes.push_back(w);
+            }
+          }
+        }
+      }
+    }
+    std::sort(apexes.begin(), apexes.end());
+    apexes.erase(std::unique(apexes.begin(), apexes.end()), apexes.end());
+    if (common != apexes)
+    {
+      return false;
+    }
+  }
+  auto tagOf = [&](const std::array<int, 3>& key) {
+    // An interface face (b, x, y) was the tagged face (a, x, y).
+    std::array<int, 3> old = key;
+    for (int& v : old)
+    {
+      if (v == b)
+      {
+        v = a;
+      }
+    }
+    old = sortedKey(old[0], old[1], old[2]);
+    for (int t : ballA)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (mesh.faceTag[t][i] >= 0 && mesh.faceKey(t, i) == old)
+        {
+          return mesh.faceTag[t][i];
+        }
+      }
+    }
+    return -1;
+  };
+  if (!mesh.replace(ballA, added, tagOf))
+  {
+    return false;
+  }
+  if (mesh.kind[a] == VertexKind::Ridge)
+  {
+    // a had two ridge edges: (a, b) and (a, c); (b, c) replaces them.
+    ctx.boundary.removeRidgeEdge(a, b);
+    for (int v : nbA)
+    {
+      if (v != b && ctx.boundary.isRidgeEdge(a, v))
+      {
+        ctx.boundary.removeRidgeEdge(a, v);
+        ctx.boundary.addRidgeEdge(b, v);
+      }
+    }
+  }
+  ++ctx.stats.collapsed;
+  return true;
+}
+
+} // namespace metricalign

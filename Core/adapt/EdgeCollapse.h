@@ -1,0 +1,23 @@
+/// \file EdgeCollapse.h
+/// \brief Collapse of vertex a onto vertex b (a disappears), respecting the boundary model.
+///
+/// Allowed moves: interior a onto anything; surface a along a boundary edge of its patch;
+/// ridge a along a ridge edge; corners never move. Topology: the link condition (common
+/// neighbours of a and b are exactly the shell's other vertices; on the boundary, common
+/// boundary neighbours are exactly the apexes of the two boundary faces of ab). Geometry:
+/// every new tet certainly positive with quality > minQuality, new edges from b no longer than
+/// maxLength.
+#pragma once
+
+#include "adapt/AdaptContext.h"
+
+namespace metricalign
+{
+
+/// Collapses a onto b; true on success.
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
+
+/// True when a may move onto b along (a, b) by the boundary rules above (no geometry check).
+bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b);
+
+} // namespace metricalign

@@ -1,0 +1,128 @@
+#include "adapt/EdgeSplit.h"
+
+#include <cmath>
+
+namespace metricalign
+{
+
+double metricMidpointParameter(double la, double lb)
+{
+  if (!(la > 0.0) || !(lb > 0.0))
+  {
+    return 0.5;
+  }
+  const double r = lb / la;
+  if (std::abs(r - 1.0) < 1e-6)
+  {
+    return 0.5;
+  }
+  return std::log(0.5 * (1.0 + r)) / std::log(r);
+}
+
+int splitEdge(AdaptContext& ctx, int a, int b, double minQuality)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<int> shell;
+  mesh.shell(a, b, shell);
+  if (shell.empty())
+  {
+    return -1;
+  }
+  // Boundary edge: some tagged face of the shell contains both ends.
+  int tag = -1;
+  for (int t : shell)
+  {
+    for (int i = 0; i < 4 && tag < 0; ++i)
+    {
+      const int v = mesh.tets[t][i];
+      if (v != a && v != b && mesh.faceTag[t][i] >= 0)
+      {
+        tag = mesh.faceTag[t][i];
+      }
+    }
+  }
+  const bool ridge = ctx.boundary.isRidgeEdge(a, b);
+  if ((tag >= 0 || ridge) && ctx.options.keepInputBoundary)
+  {
+    return -1;
+  }
+  const Vec3 d = mesh.points[b] - mesh.points[a];
+  const double t = metricMidpointParameter(mesh.metrics[a].length(d), mesh.metrics[b].length(d));
+  Vec3 p = mesh.points[a] + t * d;
+  VertexKind kind = VertexKind::Interior;
+  if (ridge)
+  {
+    p = ctx.boundary.projectToRidge(p);
+    kind = VertexKind::Ridge;
+  }
+  else if (tag >= 0)
+  {
+    p = ctx.boundary.projectToSurface(p, tag);
+    kind = VertexKind::Surface;
+  }
+  const Metric m = ctx.metricAt(p);
+  const int pv = mesh.addVertex(p, m, kind);
+  std::vector<NewTet> added;
+  added.reserve(shell.size() * 2);
+  bool ok = true;
+  for (int s : shell)
+  {
+    for (int end : { a, b })
+    {
+      NewTet nt{ mesh.tets[s], mesh.region[s] };
+      nt.v[mesh.localIndex(s, end == a ? b : a)] = pv;
+      if (ctx.quality(nt.v) <= minQuality)
+      {
+        ok = false;
+        break;
+      }
+      added.push_back(nt);
+    }
+    if (!ok)
+    {
+      break;
+    }
+  }
+  auto tagOf = [&](const std::array<int, 3>& key) {
+    // New face (pv, x, y) lies on the old tagged face (a, b, c), c the end that is not a or b.
+    int c = -1;
+    for (int v : key)
+    {
+      if (v != pv && v != a && v != b)
+      {
+        c = v;
+      }
+    }
+    if (c < 0)
+    {
+      return -1;
+    }
+    const std::array<int, 3> old = sortedKey(a, b, c);
+    for (int s : shell)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (mesh.faceTag[s][i] >= 0 && mesh.faceKey(s, i) == old)
+        {
+          return mesh.faceTag[s][i];
+        }
+      }
+    }
+    return -1;
+  };
+  if (!ok || !mesh.replace(shell, added, tagOf))
+  {
+    mesh.popVertex();
+    return -1;
+  }
+  if (ridge)
+  {
+    ctx.boundary.removeRidgeEdge(a, b);
+    ctx.boundary.addRidgeEdge(a, pv);
+    ctx.boundary.addRidgeEdge(pv, b);
+  }
+  ++ctx.stats.split;
+  return pv;
+}
+
+} // namespace metricalign

@@ -1,0 +1,286 @@
+#include "adapt/LocalReconnection.h"
+
+#include <algorithm>
+
+namespace metricalign
+{
+
+namespace
+{
+/// Ordered ring of the shell of (a, b) such that tets (a, b, c_i, c_{i+1}) are the stored
+/// positive tets. Returns false for a boundary edge or an open shell.
+bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& shell, std::vector<int>& ring)
+{
+  ring.clear();
+  if (shell.size() < 3)
+  {
+    return false;
+  }
+  const int region = mesh.region[shell[0]];
+  for (int t : shell)
+  {
+    if (mesh.region[t] != region)
+    {
+      return false;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int v = mesh.tets[t][i];
+      if (v != a && v != b && mesh.faceTag[t][i] >= 0)
+      {
+        return false; // a face containing ab is tagged
+      }
+    }
+  }
+  // In a positive tet (a, b, u, w) (even permutation), the next tet is across face opposite u.
+  int t = shell[0];
+  int u = -1, w = -1;
+  {
+    const auto& v = mesh.tets[t];
+    std::array<int, 4> loc{};
+    loc[0] = mesh.localIndex(t, a);
+    loc[1] = mesh.localIndex(t, b);
+    int k = 2;
+    for (int i = 0; i < 4; ++i)
+    {
+      if (i != loc[0] && i != loc[1])
+      {
+        loc[k++] = i;
+      }
+    }
+    // Parity of the permutation loc decides the order of the two others.
+    int inversions = 0;
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+        if (loc[i] > loc[j])
+          ++inversions;
+    u = v[loc[2]];
+    w = v[loc[3]];
+    if (inversions & 1)
+    {
+      std::swap(u, w);
+    }
+  }
+  ring.push_back(u);
+  ring.push_back(w);
+  for (std::size_t step = 0; step < shell.size(); ++step)
+  {
+    // Move to the tet across the face (a, b, w) i.e. opposite u.
+    const int n = mesh.neighbours[t][mesh.localIndex(t, u)];
+    if (n < 0)
+    {
+      return false;
+    }
+    t = n;
+    int x = -1;
+    for (int i = 0; i < 4; ++i)
+    {
+      const int v = mesh.tets[t][i];
+      if (v != a && v != b && v != w)
+      {
+        x = v;
+      }
+    }
+    if (x == ring[0])
+    {
+      return ring.size() == shell.size();
+    }
+    u = w;
+    w = x;
+    ring.push_back(x);
+    if (ring.size() > shell.size())
+    {
+      return false;
+    }
+  }
+  return false;
+}
+} // namespace
+
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<int> shell, ring;
+  mesh.shell(a, b, shell);
+  if (shell.size() < 3 || shell.size() > 7 || !orderedRing(mesh, a, b, shell, ring))
+  {
+    return false;
+  }
+  double oldMin = 1e300;
+  for (int t : shell)
+  {
+    oldMin = std::min(oldMin, ctx.quality(mesh.tets[t]));
+  }
+  const int n = static_cast<int>(ring.size());
+  // q(i, k, j): the two tets on triangle (c_i, c_k, c_j), i < k < j.
+  auto triQ = [&](int i, int k, int j) {
+    const double qa = ctx.quality({ { a, ring[i], ring[k], ring[j] } });
+    const double qb = ctx.quality({ { b, ring[i], ring[j], ring[k] } });
+    return std::min(qa, qb);
+  };
+  double best[8][8];
+  int split[8][8];
+  for (int len = 1; len < n; ++len)
+  {
+    for (int i = 0; i + len < n; ++i)
+    {
+      const int j = i + len;
+      if (len == 1)
+      {
+        best[i][j] = 1e300;
+        split[i][j] = -1;
+        continue;
+      }
+      best[i][j] = -1.0;
+      split[i][j] = -1;
+      for (int k = i + 1; k < j; ++k)
+      {
+        const double q = std::min({ best[i][k], best[k][j], triQ(i, k, j) });
+        if (q > best[i][j])
+        {
+          best[i][j] = q;
+          split[i][j] = k;
+        }
+      }
+    }
+  }
+  const double newMin = best[0][n - 1];
+  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  {
+    return false;
+  }
+  std::vector<NewTet> added;
+  std::vector<std::array<int, 2>> stack{ { { 0, n - 1 } } };
+  const int region = mesh.region[shell[0]];
+  while (!stack.empty())
+  {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j - i < 2)
+    {
+      continue;
+    }
+    const int k = split[i][j];
+    added.push_back({ { { a, ring[i], ring[k], ring[j] } }, region });
+    added.push_back({ { { b, ring[i], ring[j], ring[k] } }, region });
+    stack.push_back({ { i, k } });
+    stack.push_back({ { k, j } });
+  }
+  if (!mesh.replace(shell, added))
+  {
+    return false;
+  }
+  ++ctx.stats.swapped;
+  return true;
+}
+
+bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const int n = mesh.neighbours[t][i];
+  if (n < 0 || mesh.faceTag[t][i] >= 0 || mesh.region[n] != mesh.region[t])
+  {
+    return false;
+  }
+  const int d = mesh.tets[t][i];
+  int e = -1;
+  for (int j = 0; j < 4; ++j)
+  {
+    if (mesh.neighbours[n][j] == t)
+    {
+      e = mesh.tets[n][j];
+    }
+  }
+  if (e < 0)
+  {
+    return false;
+  }
+  std::array<int, 3> f{};
+  int k = 0;
+  for (int j = 0; j < 4; ++j)
+  {
+    if (j != i)
+    {
+      f[k++] = mesh.tets[t][j];
+    }
+  }
+  const double oldMin = std::min(ctx.quality(mesh.tets[t]), ctx.quality(mesh.tets[n]));
+  // Orient the ring so that (d, e, r0, r1) is positive if the configuration is valid.
+  std::array<int, 3> r = f;
+  if (ctx.quality({ { d, e, r[0], r[1] } }) <= 0.0)
+  {
+    std::swap(r[1], r[2]);
+  }
+  std::vector<NewTet> added;
+  double newMin = 1e300;
+  for (int j = 0; j < 3; ++j)
+  {
+    NewTet nt{ { { d, e, r[j], r[(j + 1) % 3] } }, mesh.region[t] };
+    newMin = std::min(newMin, ctx.quality(nt.v));
+    added.push_back(nt);
+  }
+  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  {
+    return false;
+  }
+  // The new edge (d, e) must not exist already (else the swap would duplicate it).
+  std::vector<int> tmp;
+  mesh.shell(d, e, tmp);
+  if (!tmp.empty())
+  {
+    return false;
+  }
+  if (!mesh.replace({ t, n }, added))
+  {
+    return false;
+  }
+  ++ctx.stats.swapped;
+  return true;
+}
+
+std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::pair<double, int>> bad;
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  {
+    if (mesh.alive(t))
+    {
+      const double q = ctx.quality(mesh.tets[t]);
+      if (q < threshold)
+      {
+        bad.push_back({ q, t });
+      }
+    }
+  }
+  std::sort(bad.begin(), bad.end());
+  std::size_t count = 0;
+  for (const auto& [q0, t] : bad)
+  {
+    ctx.poll();
+    if (!mesh.alive(t))
+    {
+      continue;
+    }
+    const std::array<int, 4> v = mesh.tets[t];
+    (void)q0;
+    bool done = false;
+    for (int e = 0; e < 6 && !done; ++e)
+    {
+      static constexpr int ea[6] = { 0, 0, 0, 1, 1, 2 };
+      static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
+      done = swapEdge(ctx, v[ea[e]], v[eb[e]], minGain);
+    }
+    for (int i = 0; i < 4 && !done; ++i)
+    {
+      if (mesh.alive(t) && mesh.tets[t] == v)
+      {
+        done = swapFace(ctx, t, i, minGain);
+      }
+    }
+    count += done ? 1 : 0;
+  }
+  return count;
+}
+
+} // namespace metricalign

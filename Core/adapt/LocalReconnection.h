@@ -1,0 +1,30 @@
+/// \file LocalReconnection.h
+/// \brief Local reconnection: edge swaps (n tets around an edge -> 2n - 4, n = 3..7; n = 3 is
+/// the 3-2 swap) and face swaps (2-3).
+///
+/// Criterion: a reconnection is accepted when it raises the worst mean ratio of the tets it
+/// replaces (max-min quality, which penalises both large and small dihedral angles), and, on
+/// ties within 1%, when it lowers the summed metric Delaunay defect (sum over the new tets of
+/// the squared deviation of edge lengths from 1) - the combined Delaunay-in-metric and
+/// min-max-angle rule of AFLR, expressed in the measure the output is judged by. The best
+/// triangulation of the ring around an edge is found by dynamic programming over the ring
+/// polygon (max over triangulations of the min quality). Tagged (boundary / interface) faces
+/// are never swapped, so the boundary and the interfaces are untouched.
+#pragma once
+
+#include "adapt/AdaptContext.h"
+
+namespace metricalign
+{
+
+/// Tries to remove edge (a, b) by an edge swap; true if done.
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain);
+
+/// Tries the 2-3 swap of face i of tet t; true if done.
+bool swapFace(AdaptContext& ctx, int t, int i, double minGain);
+
+/// One sweep over tets with quality below `threshold`: edge swaps on their edges, then face
+/// swaps on their faces. Returns the number of swaps done.
+std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain);
+
+} // namespace metricalign

@@ -1,0 +1,346 @@
+#include "adapt/MeshAdapter.h"
+
+#include "adapt/AdaptContext.h"
+#include "adapt/BoundaryModel.h"
+#include "adapt/MeshOptimization.h"
+#include "adapt/MutableTetMesh.h"
+#include "adapt/Predicates.h"
+#include "adapt/SurfaceAdaptation.h"
+#include "adapt/VolumePlacement.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace metricalign
+{
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+class StageTimer
+{
+public:
+  StageTimer(AdaptContext& c, ProgressObserver& p)
+    : ctx(c)
+    , progress(p)
+  {
+  }
+  void begin(const char* name, double fraction)
+  {
+    end();
+    ctx.stage = name;
+    current = name;
+    start = Clock::now();
+    progress.progress(fraction, name);
+    if (progress.shouldAbort())
+    {
+      throw AbortedError{ name };
+    }
+  }
+  void end()
+  {
+    if (!current.empty())
+    {
+      ctx.stats.stageSeconds.push_back(
+        { current, std::chrono::duration<double>(Clock::now() - start).count() });
+      current.clear();
+    }
+  }
+
+private:
+  AdaptContext& ctx;
+  ProgressObserver& progress;
+  std::string current;
+  Clock::time_point start;
+};
+
+std::string where(const Vec3& p)
+{
+  std::ostringstream o;
+  o.precision(6);
+  o << "(" << p[0] << ", " << p[1] << ", " << p[2] << ")";
+  return o.str();
+}
+
+void summarise(AdaptContext& ctx)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  AdaptStats& st = ctx.stats;
+  std::vector<std::array<int, 2>> edges;
+  mesh.edges(edges);
+  std::size_t inBand = 0;
+  double lmin = 1e300, lmax = 0.0;
+  Vec3 worstLong = Vec3::Zero(), worstShort = Vec3::Zero();
+  for (const auto& e : edges)
+  {
+    const double l = ctx.edgeLength(e[0], e[1]);
+    if (l >= 1.0 / std::sqrt(2.0) && l <= std::sqrt(2.0))
+    {
+      ++inBand;
+    }
+    if (l < lmin)
+    {
+      lmin = l;
+      worstShort = 0.5 * (mesh.points[e[0]] + mesh.points[e[1]]);
+    }
+    if (l > lmax)
+    {
+      lmax = l;
+      worstLong = 0.5 * (mesh.points[e[0]] + mesh.points[e[1]]);
+    }
+  }
+  double qmin = 1e300, qsum = 0.0;
+  std::size_t nt = 0;
+  Vec3 worstQ = Vec3::Zero();
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    if (!mesh.alive(static_cast<int>(t)))
+    {
+      continue;
+    }
+    const double q = ctx.quality(mesh.tets[t]);
+    qsum += q;
+    ++nt;
+    if (q < qmin)
+    {
+      qmin = q;
+      worstQ = Vec3::Zero();
+      for (int v : mesh.tets[t])
+      {
+        worstQ += 0.25 * mesh.points[v];
+      }
+    }
+  }
+  st.edgesInBand = edges.empty() ? 0.0 : static_cast<double>(inBand) / static_cast<double>(edges.size());
+  st.minEdgeLength = edges.empty() ? 0.0 : lmin;
+  st.maxEdgeLength = lmax;
+  st.minQuality = nt ? qmin : 0.0;
+  st.meanQuality = nt ? qsum / static_cast<double>(nt) : 0.0;
+  st.targetsNotMet.clear();
+  std::ostringstream o;
+  o.precision(4);
+  if (st.edgesInBand < 0.995)
+  {
+    o.str("");
+    o << "edges in [1/sqrt2, sqrt2]: " << 100.0 * st.edgesInBand << "% < 99.5%; shortest " << lmin << " at "
+      << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
+    st.targetsNotMet.push_back(o.str());
+  }
+  if (st.minQuality < 0.45)
+  {
+    o.str("");
+    o << "minimum quality " << st.minQuality << " < 0.45 at " << where(worstQ);
+    st.targetsNotMet.push_back(o.str());
+  }
+}
+
+void extract(MutableTetMesh& mesh, AdaptResult& r)
+{
+  std::vector<int> remap(mesh.points.size(), -1);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  {
+    if (mesh.vertexTet[v] >= 0)
+    {
+      remap[v] = static_cast<int>(r.points.size());
+      r.points.push_back(mesh.points[v]);
+      r.pointMetrics.push_back(mesh.metrics[v]);
+      r.pointKind.push_back(static_cast<int>(mesh.kind[v]));
+    }
+  }
+  std::vector<int> newIndex(mesh.tets.size(), -1);
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    if (!mesh.alive(static_cast<int>(t)))
+    {
+      continue;
+    }
+    newIndex[t] = static_cast<int>(r.tets.size());
+    const auto& v = mesh.tets[t];
+    r.tets.push_back({ { remap[v[0]], remap[v[1]], remap[v[2]], remap[v[3]] } });
+    r.tetRegion.push_back(mesh.region[t]);
+  }
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    if (!mesh.alive(static_cast<int>(t)))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int n = mesh.neighbours[t][i];
+      if (mesh.faceTag[t][i] < 0 || (n >= 0 && n < static_cast<int>(t)))
+      {
+        continue;
+      }
+      // Outward for a positive tet: TetMesh's kTetFaceVertices convention.
+      static constexpr int fv[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1, 3 }, { 0, 2, 1 } };
+      const auto& v = mesh.tets[t];
+      r.boundaryFaces.push_back({ { remap[v[fv[i][0]]], remap[v[fv[i][1]]], remap[v[fv[i][2]]] } });
+      r.boundaryFaceTags.push_back(mesh.faceTag[t][i]);
+    }
+  }
+}
+} // namespace
+
+double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
+  const std::vector<Metric>& vertexMetrics)
+{
+  double c = 0.0;
+  for (const auto& t : tets)
+  {
+    double s = 0.0;
+    for (int v : t)
+    {
+      s += std::sqrt(std::max(0.0, vertexMetrics[v].determinant()));
+    }
+    c += std::abs(tetVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]])) * 0.25 * s;
+  }
+  return c * 6.0 * std::sqrt(2.0);
+}
+
+AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress)
+{
+  AdaptResult result;
+  const auto t0 = Clock::now();
+  if (!input.points || !input.tets || !input.metric)
+  {
+    result.message = "adaptMesh: points, tets and metric are required";
+    return result;
+  }
+  const auto& pts = *input.points;
+  const auto& tets = *input.tets;
+  if (tets.empty())
+  {
+    result.message = "adaptMesh: the input has no tetrahedra";
+    return result;
+  }
+  if (input.tetRegion && input.tetRegion->size() != tets.size())
+  {
+    result.message = "adaptMesh: tetRegion must have one entry per tet";
+    return result;
+  }
+  for (std::size_t t = 0; t < tets.size(); ++t)
+  {
+    for (int v : tets[t])
+    {
+      if (v < 0 || v >= static_cast<int>(pts.size()))
+      {
+        result.message = "adaptMesh: tet " + std::to_string(t) + " has a point id out of range";
+        return result;
+      }
+    }
+    const auto& v = tets[t];
+    if (!isPositiveTet(pts[v[0]], pts[v[1]], pts[v[2]], pts[v[3]]))
+    {
+      result.message = "adaptMesh: input tet " + std::to_string(t) +
+        " is inverted or flat (tetrahedralise with CellTetrahedralizer, which re-orients)";
+      return result;
+    }
+  }
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AdaptStats& stats = result.stats;
+  AdaptContext ctx(mesh, boundary, *input.metric, options, stats, progress);
+  StageTimer timer(ctx, progress);
+  try
+  {
+    timer.begin("check", 0.0);
+    if (!mesh.build(pts, tets, input.tetRegion))
+    {
+      result.message = "adaptMesh: the input is not a manifold tet mesh (a face is shared by 3+ tets)";
+      return result;
+    }
+    stats.inputVertices = pts.size();
+    stats.inputTets = tets.size();
+    for (std::size_t v = 0; v < pts.size(); ++v)
+    {
+      ctx.poll();
+      const Metric m = ctx.metricAt(pts[v]);
+      const double d = m.determinant();
+      if (!std::isfinite(d) || !(d > 0.0))
+      {
+        result.message = "adaptMesh: the metric at point " + std::to_string(v) + " is not positive definite";
+        return result;
+      }
+      mesh.setMetric(static_cast<int>(v), m);
+    }
+    stats.predictedTets = predictTetCount(pts, tets, mesh.metrics);
+    if (stats.predictedTets > options.maxPredictedTets && !options.allowLargeOutput)
+    {
+      std::ostringstream o;
+      o << "adaptMesh: the metric asks for about " << std::llround(stats.predictedTets)
+        << " tets, above the limit of " << std::llround(options.maxPredictedTets)
+        << " (set allowLargeOutput to proceed)";
+      result.message = o.str();
+      return result;
+    }
+    const double predictedVertices = stats.predictedTets / 5.0;
+    ctx.maxVertices = pts.size() + static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
+
+    timer.begin("surface", 0.05);
+    boundary.build(mesh, options.featureAngleDeg, input.taggedFaces, input.faceTags);
+    stats.corners = boundary.cornerCount();
+    adaptSurface(ctx);
+
+    timer.begin("placement", 0.2);
+    const std::size_t inputCount = pts.size();
+    placeVolumePoints(ctx);
+
+    timer.begin("cleanup", 0.5);
+    std::vector<int> coarse;
+    for (std::size_t v = 0; v < inputCount; ++v)
+    {
+      if (mesh.kind[v] == VertexKind::Interior && mesh.vertexTet[v] >= 0)
+      {
+        coarse.push_back(static_cast<int>(v));
+      }
+    }
+    removeVertices(ctx, coarse);
+
+    timer.begin("optimisation", 0.6);
+    OptimizationBands bands;
+    if (options.placement == PointPlacement::Orthogonal)
+    {
+      // Keep the lattice: only repair what leaves [0.4, 2.5] or is really poor.
+      bands.splitAbove = 2.0;
+      bands.collapseBelow = 0.5;
+      bands.maxCollapsedLength = 2.0;
+      bands.swapBelow = 0.3;
+      bands.smoothBelow = 0.35;
+    }
+    for (int it = 0; it < options.maxIterations; ++it)
+    {
+      progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
+      ++stats.iterations;
+      if (optimizationCycle(ctx, bands) == 0)
+      {
+        break;
+      }
+    }
+
+    timer.begin("output", 0.95);
+    summarise(ctx);
+    stats.ridgeEdges = boundary.ridgeEdgeCount();
+    extract(mesh, result);
+    stats.vertices = result.points.size();
+    stats.tets = result.tets.size();
+    timer.end();
+  }
+  catch (const AbortedError&)
+  {
+    AdaptResult aborted;
+    aborted.ok = false;
+    aborted.message = "aborted";
+    return aborted;
+  }
+  stats.totalSeconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  progress.progress(1.0, "output");
+  result.ok = true;
+  result.message = "ok";
+  return result;
+}
+
+} // namespace metricalign

@@ -1,0 +1,63 @@
+/// \file MeshAdapter.h
+/// \brief Entry point of the metric-aligned tetrahedral mesh generator (AFLR-style).
+///
+/// Pipeline (each stage reported to the progress observer by name):
+///  "check"        input validation; predicted output size 8.49 x integral of sqrt(det M)
+///                 (on the input tets), refused above options.maxPredictedTets unless
+///                 options.allowLargeOutput;
+///  "surface"      boundary model (patches, ridges, corners) and surface adaptation;
+///  "placement"    volume points by the chosen strategy, metric Delaunay cavity insertion;
+///  "cleanup"      removal of the coarse input's interior points;
+///  "optimisation" cycles of split / collapse / reconnection / smoothing (maxIterations);
+///  "output"       compaction, own summary and the list of targets not met.
+/// The mesh is valid at every step (every new tet certainly positive). Deterministic.
+#pragma once
+
+#include "adapt/AdaptOptions.h"
+#include "adapt/AdaptStats.h"
+#include "common/Progress.h"
+#include "metric/MetricField.h"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace metricalign
+{
+
+struct AdaptInput
+{
+  /// Tetrahedralised input: positively oriented, conforming.
+  const std::vector<Vec3>* points = nullptr;
+  const std::vector<std::array<int, 4>>* tets = nullptr;
+  /// Region id per tet, or null (one region).
+  const std::vector<int>* tetRegion = nullptr;
+  /// Boundary-region ids of input boundary faces (by vertex ids), optional.
+  const std::vector<std::array<int, 3>>* taggedFaces = nullptr;
+  const std::vector<int>* faceTags = nullptr;
+  const MetricField* metric = nullptr;
+};
+
+struct AdaptResult
+{
+  bool ok = false;
+  std::string message;
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<Metric> pointMetrics;
+  std::vector<int> tetRegion;
+  /// Boundary and interface faces, outward for the domain boundary; and their tags.
+  std::vector<std::array<int, 3>> boundaryFaces;
+  std::vector<int> boundaryFaceTags;
+  /// Per output point: 0 interior, 1 surface, 2 ridge, 3 corner.
+  std::vector<int> pointKind;
+  AdaptStats stats;
+};
+
+/// Predicted output tet count 8.49 x sum_tets |V| mean(sqrt det M at the vertices).
+double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
+  const std::vector<Metric>& vertexMetrics);
+
+AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress);
+
+} // namespace metricalign

@@ -1,0 +1,31 @@
+/// \file MeshOptimization.h
+/// \brief Optimisation cycle: split long edges, collapse short ones, swap, smooth.
+///
+/// Bands are in metric length: edges above `splitAbove` are split at their metric midpoint
+/// (longest first), edges below `collapseBelow` collapsed (shortest first) when no new edge
+/// exceeds `maxCollapsedLength` and no new tet falls below the local quality floor; then
+/// reconnection sweeps on tets below `swapBelow` and smoothing of vertices of tets below
+/// `smoothBelow`. Returns the number of topological changes (0: converged).
+#pragma once
+
+#include "adapt/AdaptContext.h"
+
+namespace metricalign
+{
+
+struct OptimizationBands
+{
+  double splitAbove = 1.4142135623730951;
+  double collapseBelow = 0.7071067811865476;
+  double maxCollapsedLength = 1.4142135623730951;
+  double swapBelow = 0.6;
+  double smoothBelow = 0.8;
+  int smoothSweeps = 2;
+};
+
+std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
+
+/// Removes the given interior vertices by collapsing each onto its best neighbour.
+std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices);
+
+} // namespace metricalign

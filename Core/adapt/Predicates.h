@@ -1,0 +1,28 @@
+/// \file Predicates.h
+/// \brief Filtered orientation predicate: a sign is returned only when double arithmetic
+/// certifies it.
+///
+/// orient3d(a, b, c, d) = (b - a) . ((c - a) x (d - a)) (6 x the signed volume, positive for a
+/// positive tet). The error bound is Shewchuk's static-filter bound for the 3x3 determinant,
+///   |err| <= (7 + 56 eps) eps * permanent,
+/// where the permanent sums the absolute values of the expanded products. When |det| is below
+/// the bound the sign is not certified and 0 is returned: callers treat 0 as "not strictly
+/// positive" and reject the operation, so an accepted tet is always truly positive (the
+/// conservative fallback of the brief; it may refuse a few valid but nearly flat tets).
+#pragma once
+
+#include "metric/Metric.h"
+
+namespace metricalign
+{
+
+/// +1 certainly positive, -1 certainly negative, 0 undecided (treat as flat).
+int orient3dSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// True only when the tet (a, b, c, d) is certainly strictly positive.
+inline bool isPositiveTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return orient3dSign(a, b, c, d) > 0;
+}
+
+} // namespace metricalign

@@ -1,0 +1,116 @@
+#include "adapt/Smoothing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace metricalign
+{
+
+bool smoothVertex(AdaptContext& ctx, int v)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const VertexKind kind = mesh.kind[v];
+  if (kind == VertexKind::Corner || (kind != VertexKind::Interior && ctx.options.keepInputBoundary))
+  {
+    return false;
+  }
+  std::vector<int> ballV, nbrs;
+  mesh.ball(v, ballV);
+  if (ballV.empty())
+  {
+    return false;
+  }
+  double oldMin = 1e300;
+  for (int t : ballV)
+  {
+    oldMin = std::min(oldMin, ctx.quality(mesh.tets[t]));
+  }
+  mesh.vertexNeighbours(v, nbrs);
+  const Vec3 x = mesh.points[v];
+  Vec3 target = Vec3::Zero();
+  int count = 0;
+  for (int j : nbrs)
+  {
+    if (kind == VertexKind::Ridge && !ctx.boundary.isRidgeEdge(v, j))
+    {
+      continue;
+    }
+    const double l = ctx.edgeLength(v, j);
+    if (!(l > 0.0))
+    {
+      continue;
+    }
+    target += mesh.points[j] + (x - mesh.points[j]) / l;
+    ++count;
+  }
+  if (count == 0)
+  {
+    return false;
+  }
+  target /= count;
+  const int tag = kind == VertexKind::Surface ? ctx.surfaceTag(v) : -1;
+  for (double w : { 1.0, 0.5, 0.25 })
+  {
+    Vec3 p = x + w * (target - x);
+    if (kind == VertexKind::Ridge)
+    {
+      p = ctx.boundary.projectToRidge(p);
+    }
+    else if (kind == VertexKind::Surface)
+    {
+      if (tag < 0)
+      {
+        return false;
+      }
+      p = ctx.boundary.projectToSurface(p, tag);
+    }
+    const Metric m = ctx.metricAt(p);
+    const double sd = std::sqrt(std::max(0.0, m.determinant()));
+    double newMin = 1e300;
+    for (int t : ballV)
+    {
+      newMin = std::min(newMin, ctx.quality(mesh.tets[t], v, p, m, sd));
+      if (newMin <= oldMin)
+      {
+        break;
+      }
+    }
+    if (newMin > oldMin)
+    {
+      mesh.points[v] = p;
+      mesh.setMetric(v, m);
+      ++ctx.stats.smoothed;
+      return true;
+    }
+  }
+  return false;
+}
+
+std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  // Vertices of tets below the threshold, in id order.
+  std::vector<char> mark(mesh.points.size(), 0);
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  {
+    if (mesh.alive(t) && ctx.quality(mesh.tets[t]) < qualityBelow)
+    {
+      for (int v : mesh.tets[t])
+      {
+        mark[v] = 1;
+      }
+    }
+  }
+  std::size_t moved = 0;
+  for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v)
+  {
+    if (mark[v] && mesh.vertexTet[v] >= 0)
+    {
+      ctx.poll();
+      moved += smoothVertex(ctx, v) ? 1 : 0;
+    }
+  }
+  return moved;
+}
+
+} // namespace metricalign

@@ -1,0 +1,222 @@
+// Benchmark of the metric-aligned mesher (prints figures; not a timed test).
+// UGAWG protocol: unit box, 10x10x10 hexes split into 6 tets each, analytic metric at the
+// vertices; each pass's output with the analytic metric re-evaluated at its points is the next
+// pass's input; up to --passes passes (stops early once the tet count changes < 2%).
+// Usage: bench_adapt [--case cube-linear|polar-1|all] [--h0 X|all] [--placement
+//   standard|aligned|orthogonal|all] [--passes N] [--background] [--scaling] [--quick]
+// Default: cube-linear and polar-1 at h0 = 0.01, every placement, 3 passes (about 1-2 min).
+#include "../Core/test_adapt_meshes.h"
+
+#include "adapt/MeshAdapter.h"
+#include "mesh/BackgroundMesh.h"
+#include "metric/AnalyticMetric.h"
+#include "quality/MeshQuality.h"
+
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+using namespace metricalign;
+
+namespace
+{
+double peakRssMb()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+const char* placementName(PointPlacement p)
+{
+  switch (p)
+  {
+    case PointPlacement::Standard:
+      return "standard";
+    case PointPlacement::Aligned:
+      return "aligned";
+    default:
+      return "orthogonal";
+  }
+}
+
+struct PassFigures
+{
+  double seconds = 0;
+  std::size_t tets = 0;
+};
+
+void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, PointPlacement placement,
+  int passes, bool background)
+{
+  const AnalyticMetric analytic(kind, h0, 0.1);
+  testmesh::Mesh box = testmesh::box(10, 10, 10);
+  std::vector<Vec3> points = box.points;
+  std::vector<std::array<int, 4>> tets = box.tets;
+  std::unique_ptr<BackgroundMesh> bg;
+  if (background)
+  {
+    testmesh::Mesh fine = testmesh::box(40, 40, 40);
+    std::vector<Metric> fm;
+    for (const Vec3& p : fine.points)
+      fm.push_back(analytic.at(p));
+    TetMesh tm;
+    tm.points = fine.points;
+    tm.tets = fine.tets;
+    bg = std::make_unique<BackgroundMesh>(tm, fm);
+  }
+  const MetricField& field = background ? static_cast<const MetricField&>(*bg) : analytic;
+  std::printf("\n== %s h0=%g placement=%s metric=%s\n", caseName.c_str(), h0, placementName(placement),
+    background ? "40^3 BackgroundMesh (interpolated)" : "AnalyticMetric (direct)");
+  AdaptOptions opt;
+  opt.placement = placement;
+  std::size_t lastTets = 0;
+  for (int pass = 1; pass <= passes; ++pass)
+  {
+    AdaptInput in;
+    in.points = &points;
+    in.tets = &tets;
+    in.metric = &field;
+    NullProgress np;
+    const auto t0 = std::chrono::steady_clock::now();
+    AdaptResult r = adaptMesh(in, opt, np);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!r.ok)
+    {
+      std::printf("pass %d FAILED: %s\n", pass, r.message.c_str());
+      return;
+    }
+    std::vector<Metric> metrics;
+    for (const Vec3& p : r.points)
+      metrics.push_back(analytic.at(p));
+    MeshQualityOptions qo;
+    qo.threads = 1;
+    const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
+    const auto& s = q.summary;
+    const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+    std::printf("pass %d: %.2fs (%.0f tets/s) rss %.0f MB (%.0f B/tet) | V %zu T %zu | band %.2f%% | Q mean %.3f min %.3f |"
+                " aligned %.1f%% | ortho med %.1f deg | len %.3f-%.3f | bad %zu nonmanifold %zu vol %.6f\n",
+      pass, sec, r.tets.size() / sec, peakRssMb(), peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets,
+      100 * s.edgesInBand, s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
+      s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold, v.volume);
+    std::printf("   stages:");
+    for (const auto& [name, t] : r.stats.stageSeconds)
+      std::printf(" %s %.2f", name.c_str(), t);
+    std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n", r.stats.inserted,
+      r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
+    std::fflush(stdout);
+    const bool converged = lastTets && std::abs(double(r.tets.size()) - double(lastTets)) < 0.02 * lastTets;
+    lastTets = r.tets.size();
+    points = r.points;
+    tets = r.tets;
+    if (converged)
+    {
+      std::printf("   converged (tet count within 2%%)\n");
+      break;
+    }
+  }
+}
+
+void runScaling()
+{
+  std::printf("\n== scaling: uniform metric, standard placement, 1 pass from a 10^3 box\n");
+  std::vector<double> lx, ly;
+  for (double h : { 0.05, 0.03, 0.02, 0.014, 0.01 })
+  {
+    const AnalyticMetric analytic(AnalyticMetricKind::Uniform, h, h);
+    testmesh::Mesh box = testmesh::box(10, 10, 10);
+    AdaptInput in;
+    in.points = &box.points;
+    in.tets = &box.tets;
+    in.metric = &analytic;
+    AdaptOptions opt;
+    opt.placement = PointPlacement::Standard;
+    NullProgress np;
+    const auto t0 = std::chrono::steady_clock::now();
+    AdaptResult r = adaptMesh(in, opt, np);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("h %.3f: %zu tets in %.2fs (%.0f tets/s), rss %.0f MB\n", h, r.tets.size(), sec,
+      r.tets.size() / sec, peakRssMb());
+    std::fflush(stdout);
+    lx.push_back(std::log(double(r.tets.size())));
+    ly.push_back(std::log(sec));
+  }
+  double mx = 0, my = 0;
+  for (std::size_t i = 0; i < lx.size(); ++i)
+  {
+    mx += lx[i] / lx.size();
+    my += ly[i] / lx.size();
+  }
+  double sxy = 0, sxx = 0;
+  for (std::size_t i = 0; i < lx.size(); ++i)
+  {
+    sxy += (lx[i] - mx) * (ly[i] - my);
+    sxx += (lx[i] - mx) * (lx[i] - mx);
+  }
+  std::printf("fitted log-log slope of time vs tets: %.3f\n", sxy / sxx);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string caseArg = "all", placementArg = "all", h0Arg = "0.01";
+  int passes = 3;
+  bool background = false, scaling = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string a = argv[i];
+    auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+    if (a == "--case")
+      caseArg = next();
+    else if (a == "--placement")
+      placementArg = next();
+    else if (a == "--h0")
+      h0Arg = next();
+    else if (a == "--passes")
+      passes = std::stoi(next());
+    else if (a == "--background")
+      background = true;
+    else if (a == "--scaling")
+      scaling = true;
+    else
+    {
+      std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
+                  "standard|aligned|orthogonal|all] [--passes N] [--background] [--scaling]\n",
+        argv[0]);
+      return a == "--help" ? 0 : 1;
+    }
+  }
+  if (scaling)
+  {
+    runScaling();
+    return 0;
+  }
+  std::vector<std::pair<std::string, AnalyticMetricKind>> cases;
+  if (caseArg == "all" || caseArg == "cube-linear")
+    cases.push_back({ "cube-linear", AnalyticMetricKind::CubeLinear });
+  if (caseArg == "all" || caseArg == "polar-1")
+    cases.push_back({ "polar-1", AnalyticMetricKind::Polar1 });
+  std::vector<double> h0s;
+  if (h0Arg == "all")
+    h0s = { 0.01, 0.001 };
+  else
+    h0s = { std::stod(h0Arg) };
+  std::vector<PointPlacement> placements;
+  if (placementArg == "all" || placementArg == "standard")
+    placements.push_back(PointPlacement::Standard);
+  if (placementArg == "all" || placementArg == "aligned")
+    placements.push_back(PointPlacement::Aligned);
+  if (placementArg == "all" || placementArg == "orthogonal")
+    placements.push_back(PointPlacement::Orthogonal);
+  for (const auto& [name, kind] : cases)
+    for (double h0 : h0s)
+      for (PointPlacement p : placements)
+        runCase(name, kind, h0, p, passes, background);
+  return 0;
+}
