@@ -12,7 +12,8 @@ namespace
 {
 
 constexpr double kBaryTolerance = 1e-12;
-constexpr int kWalkStepCap = 64;
+// A step costs a few cache misses; past this the tree query is cheaper.
+constexpr int kWalkStepCap = 32;
 
 double minOf(const std::array<double, 4>& b)
 {
@@ -95,10 +96,10 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
       }
     }
   }
-  logs_.resize(metrics_.size());
+  pointRecords_.resize(metrics_.size());
   for (std::size_t i = 0; i < metrics_.size(); ++i)
   {
-    logs_[i] = logOf(metrics_[i]).m;
+    pointRecords_[i] = PointRecord{ mesh_.points[i], logOf(metrics_[i]).m };
   }
   for (const Vec3& p : mesh_.points)
   {
@@ -106,6 +107,11 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
   }
   diagonal_ = mesh_.points.empty() ? 0.0 : bounds_.diagonal().norm();
   neighbours_ = buildFaceAdjacency(mesh_);
+  tetRecords_.resize(mesh_.tets.size());
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    tetRecords_[t] = TetRecord{ mesh_.tets[t], neighbours_[t] };
+  }
 
   // Boxes slightly inflated so points on a face are inside the box of both of its tets.
   const Vec3 pad = Vec3::Constant(1e-10 * diagonal_);
@@ -158,6 +164,7 @@ void BackgroundMesh::buildSeedGrid()
     gridSize_[static_cast<std::size_t>(a)] = static_cast<int>(std::clamp(n, 1.0, 512.0));
     gridScale_[a] = gridSize_[static_cast<std::size_t>(a)] / extent[a];
   }
+  gridCellDiagonal_ = gridScale_.cwiseInverse().norm();
   const std::size_t numCells = static_cast<std::size_t>(gridSize_[0]) *
     static_cast<std::size_t>(gridSize_[1]) * static_cast<std::size_t>(gridSize_[2]);
   seeds_.assign(numCells, -1);
@@ -175,7 +182,8 @@ void BackgroundMesh::buildSeedGrid()
     {
       const double x = (c[a] - bounds_.min()[a]) * gridScale_[a];
       const int i = std::clamp(static_cast<int>(x), 0, gridSize_[static_cast<std::size_t>(a)] - 1);
-      cell = cell * static_cast<std::size_t>(gridSize_[static_cast<std::size_t>(a)]) + static_cast<std::size_t>(i);
+      cell = cell * static_cast<std::size_t>(gridSize_[static_cast<std::size_t>(a)]) +
+        static_cast<std::size_t>(i);
       const double off = (x - (i + 0.5)) / gridScale_[a];
       d2 += off * off;
     }
@@ -185,14 +193,59 @@ void BackgroundMesh::buildSeedGrid()
       seeds_[cell] = static_cast<int>(t);
     }
   }
+  fillEmptySeeds();
+}
+
+void BackgroundMesh::fillEmptySeeds()
+{
+  // Empty cells (coarse tets, holes, outside a non-box domain) borrow a neighbour's seed,
+  // sweeping until every cell has one: the walk then starts nearby instead of in the tree.
+  const int nx = gridSize_[0];
+  const int ny = gridSize_[1];
+  const int nz = gridSize_[2];
+  const auto index = [&](int i, int j, int k)
+  {
+    return static_cast<std::size_t>(i) +
+      static_cast<std::size_t>(nx) *
+      (static_cast<std::size_t>(j) + static_cast<std::size_t>(ny) * static_cast<std::size_t>(k));
+  };
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    std::vector<int> next(seeds_);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i)
+        {
+          if (seeds_[index(i, j, k)] >= 0)
+          {
+            continue;
+          }
+          const std::array<std::array<int, 3>, 6> around{ { { { i - 1, j, k } },
+            { { i + 1, j, k } }, { { i, j - 1, k } }, { { i, j + 1, k } }, { { i, j, k - 1 } },
+            { { i, j, k + 1 } } } };
+          for (const auto& c : around)
+          {
+            if (c[0] >= 0 && c[0] < nx && c[1] >= 0 && c[1] < ny && c[2] >= 0 && c[2] < nz &&
+              seeds_[index(c[0], c[1], c[2])] >= 0)
+            {
+              next[index(i, j, k)] = seeds_[index(c[0], c[1], c[2])];
+              changed = true;
+              break;
+            }
+          }
+        }
+    seeds_.swap(next);
+  }
 }
 
 int BackgroundMesh::seedTet(const Vec3& p) const
 {
-  if (seeds_.empty())
-  {
-    return -1;
-  }
+  return seeds_.empty() ? -1 : seeds_[gridCell(p)];
+}
+
+std::size_t BackgroundMesh::gridCell(const Vec3& p) const
+{
   std::size_t cell = 0;
   for (int a = 2; a >= 0; --a)
   {
@@ -201,16 +254,18 @@ int BackgroundMesh::seedTet(const Vec3& p) const
     const int i = x < 0 ? 0 : (x >= n ? n - 1 : static_cast<int>(x));
     cell = cell * static_cast<std::size_t>(n) + static_cast<std::size_t>(i);
   }
-  return seeds_[cell];
+  return cell;
 }
 
 bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const
 {
-  const auto& tet = mesh_.tets[static_cast<std::size_t>(t)];
-  const Vec3& p0 = mesh_.points[static_cast<std::size_t>(tet[0])];
-  const Vec3 e1 = mesh_.points[static_cast<std::size_t>(tet[1])] - p0;
-  const Vec3 e2 = mesh_.points[static_cast<std::size_t>(tet[2])] - p0;
-  const Vec3 e3 = mesh_.points[static_cast<std::size_t>(tet[3])] - p0;
+  const auto& tet = tetRecords_[static_cast<std::size_t>(t)].vertices;
+  const auto point = [&](int k) -> const Vec3&
+  { return pointRecords_[static_cast<std::size_t>(tet[static_cast<std::size_t>(k)])].x; };
+  const Vec3& p0 = point(0);
+  const Vec3 e1 = point(1) - p0;
+  const Vec3 e2 = point(2) - p0;
+  const Vec3 e3 = point(3) - p0;
   const Vec3 q = p - p0;
   const Vec3 c23 = e2.cross(e3);
   const double volume = e1.dot(c23);
@@ -245,7 +300,7 @@ int BackgroundMesh::walk(const Vec3& p, int start, std::array<double, 4>& bary) 
     {
       return t;
     }
-    t = neighbours_[static_cast<std::size_t>(t)][static_cast<std::size_t>(exit)];
+    t = tetRecords_[static_cast<std::size_t>(t)].neighbours[static_cast<std::size_t>(exit)];
     if (t < 0)
     {
       return -1; // outside, or a non-convex domain: the tree decides
@@ -259,40 +314,46 @@ int BackgroundMesh::searchTree(const Vec3& p, std::array<double, 4>& bary) const
   int found = -1;
   double bestMin = -std::numeric_limits<double>::infinity();
   std::array<double, 4> b{};
-  tetTree_.visitContaining(p, [&](int t) {
-    if (!barycentric(t, p, b))
+  tetTree_.visitContaining(p,
+    [&](int t)
     {
-      return true;
-    }
-    const double m = minOf(b);
-    if (m > bestMin)
-    {
-      bestMin = m;
-      found = t;
-      bary = b;
-    }
-    return m < -kBaryTolerance;
-  });
+      if (!barycentric(t, p, b))
+      {
+        return true;
+      }
+      const double m = minOf(b);
+      if (m > bestMin)
+      {
+        bestMin = m;
+        found = t;
+        bary = b;
+      }
+      return m < -kBaryTolerance;
+    });
   return bestMin >= -kBaryTolerance ? found : -1;
 }
 
 PointLocation BackgroundMesh::nearestBoundary(const Vec3& p) const
 {
   PointLocation loc;
-  const auto faceVertices = [&](int face, std::array<Vec3, 3>& v) {
+  const auto faceVertices = [&](int face, std::array<Vec3, 3>& v)
+  {
     const auto& side = boundary_[static_cast<std::size_t>(face)];
     const auto ids = tetFace(mesh_.tets[static_cast<std::size_t>(side[0])], side[1]);
     for (int k = 0; k < 3; ++k)
     {
-      v[static_cast<std::size_t>(k)] = mesh_.points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])];
+      v[static_cast<std::size_t>(k)] =
+        mesh_.points[static_cast<std::size_t>(ids[static_cast<std::size_t>(k)])];
     }
   };
-  const auto [face, d2] = boundaryTree_.nearest(p, [&](int f) {
-    std::array<Vec3, 3> v;
-    faceVertices(f, v);
-    const auto w = closestOnTriangle(p, v[0], v[1], v[2]);
-    return (w[0] * v[0] + w[1] * v[1] + w[2] * v[2] - p).squaredNorm();
-  });
+  const auto [face, d2] = boundaryTree_.nearest(p,
+    [&](int f)
+    {
+      std::array<Vec3, 3> v;
+      faceVertices(f, v);
+      const auto w = closestOnTriangle(p, v[0], v[1], v[2]);
+      return (w[0] * v[0] + w[1] * v[1] + w[2] * v[2] - p).squaredNorm();
+    });
   if (face < 0)
   {
     return loc;
@@ -306,7 +367,8 @@ PointLocation BackgroundMesh::nearestBoundary(const Vec3& p) const
   const auto& local = kTetFaceVertices[static_cast<std::size_t>(side[1])];
   for (int k = 0; k < 3; ++k)
   {
-    loc.bary[static_cast<std::size_t>(local[static_cast<std::size_t>(k)])] = w[static_cast<std::size_t>(k)];
+    loc.bary[static_cast<std::size_t>(local[static_cast<std::size_t>(k)])] =
+      w[static_cast<std::size_t>(k)];
   }
   loc.distance = std::sqrt(d2);
   return loc;
@@ -320,7 +382,17 @@ PointLocation BackgroundMesh::locate(const Vec3& p, int* hint, double snapTolera
     return loc;
   }
   const int numTets = static_cast<int>(mesh_.tets.size());
-  int start = hint && *hint >= 0 && *hint < numTets ? *hint : seedTet(p);
+  int start = hint && *hint >= 0 && *hint < numTets ? *hint : -1;
+  // A hint far from p (more than a few grid cells) would cost a long walk: use the grid.
+  if (start < 0 ||
+    (p -
+      pointRecords_[static_cast<std::size_t>(
+                      tetRecords_[static_cast<std::size_t>(start)].vertices[0])]
+        .x)
+        .squaredNorm() > 4.0 * gridCellDiagonal_ * gridCellDiagonal_)
+  {
+    start = seedTet(p);
+  }
   int t = start >= 0 ? walk(p, start, loc.bary) : -1;
   if (t < 0)
   {
@@ -350,11 +422,11 @@ Metric BackgroundMesh::metricAt(const PointLocation& loc) const
   {
     return Metric();
   }
-  const auto& tet = mesh_.tets[static_cast<std::size_t>(loc.tet)];
+  const auto& tet = tetRecords_[static_cast<std::size_t>(loc.tet)].vertices;
   Metric sum(0, 0, 0, 0, 0, 0);
   for (int i = 0; i < 4; ++i)
   {
-    const auto& l = logs_[static_cast<std::size_t>(tet[static_cast<std::size_t>(i)])];
+    const auto& l = pointRecords_[static_cast<std::size_t>(tet[static_cast<std::size_t>(i)])].log;
     const double w = loc.bary[static_cast<std::size_t>(i)];
     for (int k = 0; k < 6; ++k)
     {

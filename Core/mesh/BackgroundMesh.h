@@ -24,11 +24,12 @@ namespace metricalign
 /// \brief Where a point is in a background mesh.
 struct PointLocation
 {
-  int tet = -1;                ///< containing tet; for outside points the tet owning the nearest boundary face
-  std::array<double, 4> bary{}; ///< weights of tet's vertices (of p, or of the nearest boundary point)
-  bool inside = false;          ///< p is in the mesh (within a barycentric tolerance of 1e-12)
-  bool snapped = false;         ///< p is outside but within the snap tolerance of the boundary
-  double distance = 0;          ///< distance to the domain, 0 if inside
+  int tet = -1; ///< containing tet; for outside points the tet owning the nearest boundary face
+  std::array<double, 4>
+    bary{};             ///< weights of tet's vertices (of p, or of the nearest boundary point)
+  bool inside = false;  ///< p is in the mesh (within a barycentric tolerance of 1e-12)
+  bool snapped = false; ///< p is outside but within the snap tolerance of the boundary
+  double distance = 0;  ///< distance to the domain, 0 if inside
 };
 
 /// \brief Metric field interpolated on a tetrahedral background mesh.
@@ -67,11 +68,26 @@ private:
   PointLocation nearestBoundary(const Vec3& p) const;
   int seedTet(const Vec3& p) const;
   void buildSeedGrid();
+  void fillEmptySeeds();
+  std::size_t gridCell(const Vec3& p) const;
+
+  /// Hot data packed so a walk step touches one cache line per tet and per vertex.
+  struct TetRecord
+  {
+    std::array<int, 4> vertices;
+    std::array<int, 4> neighbours;
+  };
+  struct PointRecord
+  {
+    Vec3 x;
+    std::array<double, 6> log; ///< log M at the point, VTK order
+  };
 
   TetMesh mesh_;
   std::vector<Metric> metrics_;
-  std::vector<std::array<double, 6>> logs_;
   std::vector<std::array<int, 4>> neighbours_;
+  std::vector<TetRecord> tetRecords_;
+  std::vector<PointRecord> pointRecords_;
   /// Boundary faces as (tet, local face).
   std::vector<std::array<int, 2>> boundary_;
   BoxTree tetTree_;
@@ -81,6 +97,7 @@ private:
   /// Uniform grid over bounds_: one tet whose centroid is near each cell's centre, or -1.
   std::array<int, 3> gridSize_{ { 1, 1, 1 } };
   Vec3 gridScale_ = Vec3::Zero();
+  double gridCellDiagonal_ = 0;
   std::vector<int> seeds_;
 };
 

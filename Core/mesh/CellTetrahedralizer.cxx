@@ -26,16 +26,69 @@ int cellDimension(unsigned char type)
     case 1: // vertex
     case 2: // poly-vertex
       return 0;
-    case 3: case 4: case 21: case 35: case 51: case 60: case 68: case 75:
+    case 3:
+    case 4:
+    case 21:
+    case 35:
+    case 51:
+    case 60:
+    case 68:
+    case 75:
       return 1;
-    case 5: case 6: case 7: case 8: case 9: case 22: case 23: case 28: case 30: case 34:
-    case 36: case 52: case 53: case 54: case 61: case 62: case 63: case 69: case 70: case 76:
+    case 5:
+    case 6:
+    case 7:
+    case 8:
+    case 9:
+    case 22:
+    case 23:
+    case 28:
+    case 30:
+    case 34:
+    case 36:
+    case 52:
+    case 53:
+    case 54:
+    case 61:
+    case 62:
+    case 63:
+    case 69:
+    case 70:
+    case 76:
     case 77:
       return 2;
-    case 10: case 11: case 12: case 13: case 14: case 15: case 16: case 24: case 25: case 26:
-    case 27: case 29: case 31: case 32: case 33: case 37: case 41: case 42: case 55: case 56:
-    case 64: case 65: case 66: case 67: case 71: case 72: case 73: case 74: case 78: case 79:
-    case 80: case 81:
+    case 10:
+    case 11:
+    case 12:
+    case 13:
+    case 14:
+    case 15:
+    case 16:
+    case 24:
+    case 25:
+    case 26:
+    case 27:
+    case 29:
+    case 31:
+    case 32:
+    case 33:
+    case 37:
+    case 41:
+    case 42:
+    case 55:
+    case 56:
+    case 64:
+    case 65:
+    case 66:
+    case 67:
+    case 71:
+    case 72:
+    case 73:
+    case 74:
+    case 78:
+    case 79:
+    case 80:
+    case 81:
       return 3;
     default:
       return -1;
@@ -47,14 +100,22 @@ int linearCellSize(unsigned char type)
 {
   switch (type)
   {
-    case kVtkTetra: return 4;
-    case kVtkVoxel: return 8;
-    case kVtkHexahedron: return 8;
-    case kVtkWedge: return 6;
-    case kVtkPyramid: return 5;
-    case kVtkPentagonalPrism: return 10;
-    case kVtkHexagonalPrism: return 12;
-    default: return 0;
+    case kVtkTetra:
+      return 4;
+    case kVtkVoxel:
+      return 8;
+    case kVtkHexahedron:
+      return 8;
+    case kVtkWedge:
+      return 6;
+    case kVtkPyramid:
+      return 5;
+    case kVtkPentagonalPrism:
+      return 10;
+    case kVtkHexagonalPrism:
+      return 12;
+    default:
+      return 0;
   }
 }
 
@@ -74,7 +135,8 @@ std::vector<Polygon> localFaces(unsigned char type)
   switch (type)
   {
     case kVtkTetra:
-      return { polygon({ 1, 2, 3 }), polygon({ 0, 3, 2 }), polygon({ 0, 1, 3 }), polygon({ 0, 2, 1 }) };
+      return { polygon({ 1, 2, 3 }), polygon({ 0, 3, 2 }), polygon({ 0, 1, 3 }),
+        polygon({ 0, 2, 1 }) };
     case kVtkWedge:
       return { polygon({ 0, 1, 2 }), polygon({ 3, 5, 4 }), polygon({ 0, 3, 4, 1 }),
         polygon({ 1, 4, 5, 2 }), polygon({ 2, 5, 3, 0 }) };
@@ -165,9 +227,8 @@ SignCount classify(const std::vector<std::array<int, 4>>& tets, const std::vecto
 {
   SignCount count;
   volumes.assign(tets.size(), 0.0);
-  const auto point = [&](int id) -> const Vec3& {
-    return id < 0 ? steiner : points[static_cast<std::size_t>(id)];
-  };
+  const auto point = [&](int id) -> const Vec3&
+  { return id < 0 ? steiner : points[static_cast<std::size_t>(id)]; };
   for (std::size_t k = 0; k < tets.size(); ++k)
   {
     const auto& t = tets[k];
@@ -199,7 +260,8 @@ public:
   void split(unsigned char type, const std::vector<int>& ids, std::int64_t cell)
   {
     faces_.clear();
-    for (const Polygon& local : localFaces(type == kVtkVoxel ? static_cast<unsigned char>(kVtkHexahedron) : type))
+    for (const Polygon& local :
+      localFaces(type == kVtkVoxel ? static_cast<unsigned char>(kVtkHexahedron) : type))
     {
       faces_.push_back(globalFace(local, ids));
     }
@@ -332,14 +394,21 @@ int expectedTetCount(unsigned char vtkType)
 {
   switch (vtkType)
   {
-    case kVtkTetra: return 1;
-    case kVtkPyramid: return 2;
-    case kVtkWedge: return 3;
+    case kVtkTetra:
+      return 1;
+    case kVtkPyramid:
+      return 2;
+    case kVtkWedge:
+      return 3;
     case kVtkVoxel:
-    case kVtkHexahedron: return 6;
-    case kVtkPentagonalPrism: return 9;
-    case kVtkHexagonalPrism: return 12;
-    default: return 0;
+    case kVtkHexahedron:
+      return 6;
+    case kVtkPentagonalPrism:
+      return 9;
+    case kVtkHexagonalPrism:
+      return 12;
+    default:
+      return 0;
   }
 }
 

@@ -65,11 +65,12 @@ struct TetrahedralizeResult
   std::size_t skippedCells = 0;         ///< non-3D cells (vertices, lines, triangles, quads, ...)
   std::size_t unsupportedCells = 0;     ///< 3D but not linear (quadratic, polyhedron, ...)
   std::size_t degenerateTets = 0;       ///< zero-volume or repeated-vertex tets: dropped
-  std::size_t degenerateCells = 0;      ///< cells with no volume at all (flat or collapsed): no tets
-  std::size_t invertedCells = 0;        ///< cells whose tets came out negative: re-oriented
-  std::size_t steinerPoints = 0;        ///< centroids added for non-star-shaped cells
-  std::size_t badCells = 0; ///< cells that even with a centroid gave tets of both signs (their non-positive tets are dropped)
-  std::size_t numInputPoints = 0;       ///< points.size() of the input
+  std::size_t degenerateCells = 0; ///< cells with no volume at all (flat or collapsed): no tets
+  std::size_t invertedCells = 0;   ///< cells whose tets came out negative: re-oriented
+  std::size_t steinerPoints = 0;   ///< centroids added for non-star-shaped cells
+  std::size_t badCells = 0; ///< cells that even with a centroid gave tets of both signs (their
+                            ///< non-positive tets are dropped)
+  std::size_t numInputPoints = 0; ///< points.size() of the input
   /// Input cell whose vertex centroid is point numInputPoints + k.
   std::vector<std::int64_t> steinerPointCells;
   std::string message; ///< human-readable summary of non-zero counts and errors

@@ -48,8 +48,8 @@ std::size_t countNonPositiveTets(const TetMesh& mesh);
 /// \brief What buildFaceAdjacency found besides ordinary interior/boundary faces.
 struct FaceAdjacencyStats
 {
-  std::size_t interiorFaces = 0;   ///< faces shared by exactly 2 tets
-  std::size_t boundaryFaces = 0;   ///< faces of exactly 1 tet
+  std::size_t interiorFaces = 0;    ///< faces shared by exactly 2 tets
+  std::size_t boundaryFaces = 0;    ///< faces of exactly 1 tet
   std::size_t nonManifoldFaces = 0; ///< distinct faces shared by 3 or more tets (left unlinked: -1)
   /// Faces shared by 2 tets with the same orientation on both sides (overlapping or
   /// inconsistently oriented tets). They are linked anyway.

@@ -17,7 +17,8 @@ template <typename Keep>
 TetMesh boxMesh(int nx, int ny, int nz, double h, Keep keep)
 {
   std::vector<Vec3> points;
-  const auto id = [&](int i, int j, int k) { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
+  const auto id = [&](int i, int j, int k)
+  { return static_cast<std::int64_t>(i + (nx + 1) * (j + (ny + 1) * k)); };
   for (int k = 0; k <= nz; ++k)
     for (int j = 0; j <= ny; ++j)
       for (int i = 0; i <= nx; ++i)
@@ -33,15 +34,17 @@ TetMesh boxMesh(int nx, int ny, int nz, double h, Keep keep)
         {
           continue;
         }
-        for (auto v : { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k), id(i, j, k + 1),
-               id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) })
+        for (auto v : { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+               id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) })
         {
           conn.push_back(v);
         }
         offsets.push_back(static_cast<std::int64_t>(conn.size()));
         types.push_back(kVtkHexahedron);
       }
-  return tetrahedralizeCells(points, CellArrays{ offsets.data(), conn.data(), types.data(), types.size() }).mesh;
+  return tetrahedralizeCells(
+    points, CellArrays{ offsets.data(), conn.data(), types.data(), types.size() })
+    .mesh;
 }
 
 TetMesh unitCube(int n)
@@ -57,8 +60,10 @@ Mat3 symmetric(double a, double b, double c, double d, double e, double f)
 /// A log-metric linear in x: L(x) = L0 + x Lx + y Ly + z Lz.
 Metric linearLogMetric(const Vec3& x)
 {
-  const Mat3 l = symmetric(0.5, -1.0, 2.0, 0.1, -0.2, 0.3) + x[0] * symmetric(1.0, 0.2, -0.5, 0.3, 0.0, 0.1) +
-    x[1] * symmetric(-0.4, 0.8, 0.1, 0.0, 0.25, -0.2) + x[2] * symmetric(0.3, 0.1, 1.5, -0.1, 0.1, 0.0);
+  const Mat3 l = symmetric(0.5, -1.0, 2.0, 0.1, -0.2, 0.3) +
+    x[0] * symmetric(1.0, 0.2, -0.5, 0.3, 0.0, 0.1) +
+    x[1] * symmetric(-0.4, 0.8, 0.1, 0.0, 0.25, -0.2) +
+    x[2] * symmetric(0.3, 0.1, 1.5, -0.1, 0.1, 0.0);
   return expOf(Metric::fromMatrix(l));
 }
 
@@ -68,7 +73,8 @@ Vec3 reproduce(const TetMesh& mesh, const PointLocation& loc)
   for (int i = 0; i < 4; ++i)
   {
     x += loc.bary[static_cast<std::size_t>(i)] *
-      mesh.points[static_cast<std::size_t>(mesh.tets[static_cast<std::size_t>(loc.tet)][static_cast<std::size_t>(i)])];
+      mesh.points[static_cast<std::size_t>(
+        mesh.tets[static_cast<std::size_t>(loc.tet)][static_cast<std::size_t>(i)])];
   }
   return x;
 }
@@ -140,7 +146,8 @@ TEST(BackgroundMesh, LinearFieldsInterpolateExactly)
     double f = 0;
     for (int i = 0; i < 4; ++i)
     {
-      const Vec3& v = bg.mesh().points[static_cast<std::size_t>(bg.mesh().tets[static_cast<std::size_t>(loc.tet)][static_cast<std::size_t>(i)])];
+      const Vec3& v = bg.mesh().points[static_cast<std::size_t>(
+        bg.mesh().tets[static_cast<std::size_t>(loc.tet)][static_cast<std::size_t>(i)])];
       f += loc.bary[static_cast<std::size_t>(i)] * (2.0 * v.x() - 3.0 * v.y() + 0.5 * v.z() + 1.0);
     }
     EXPECT_NEAR(f, 2.0 * p.x() - 3.0 * p.y() + 0.5 * p.z() + 1.0, 1e-13);
@@ -256,13 +263,15 @@ TEST(BackgroundMesh, ConcurrentQueriesMatchSerial)
   std::vector<std::thread> threads;
   for (int w = 0; w < 4; ++w)
   {
-    threads.emplace_back([&, w] {
-      int hint = -1;
-      for (std::size_t k = static_cast<std::size_t>(w); k < points.size(); k += 4)
+    threads.emplace_back(
+      [&, w]
       {
-        parallel[k] = bg.evaluate(points[k], &hint);
-      }
-    });
+        int hint = -1;
+        for (std::size_t k = static_cast<std::size_t>(w); k < points.size(); k += 4)
+        {
+          parallel[k] = bg.evaluate(points[k], &hint);
+        }
+      });
   }
   for (auto& t : threads)
   {

@@ -40,7 +40,8 @@ TEST(TetMesh, FaceConventionIsOutward)
   for (int i = 0; i < 4; ++i)
   {
     const auto f = tetFace(mesh.tets[0], i);
-    const Vec3 n = (mesh.points[f[1]] - mesh.points[f[0]]).cross(mesh.points[f[2]] - mesh.points[f[0]]);
+    const Vec3 n =
+      (mesh.points[f[1]] - mesh.points[f[0]]).cross(mesh.points[f[2]] - mesh.points[f[0]]);
     EXPECT_LT(n.dot(centroid - mesh.points[f[0]]), 0.0) << "face " << i;
     for (int v : f)
     {
@@ -78,7 +79,8 @@ TEST(TetMesh, AdjacencyOfCube)
       EXPECT_EQ(back, 1);
       auto f = tetFace(mesh.tets[t], i);
       std::set<int> mine(f.begin(), f.end());
-      std::set<int> theirs(mesh.tets[static_cast<std::size_t>(n)].begin(), mesh.tets[static_cast<std::size_t>(n)].end());
+      std::set<int> theirs(mesh.tets[static_cast<std::size_t>(n)].begin(),
+        mesh.tets[static_cast<std::size_t>(n)].end());
       for (int v : mine)
       {
         EXPECT_TRUE(theirs.count(v));
@@ -92,7 +94,8 @@ TEST(TetMesh, AdjacencyOfCube)
   double flux = 0.0;
   for (const auto& f : boundary)
   {
-    const Vec3 n = 0.5 * (mesh.points[f[1]] - mesh.points[f[0]]).cross(mesh.points[f[2]] - mesh.points[f[0]]);
+    const Vec3 n =
+      0.5 * (mesh.points[f[1]] - mesh.points[f[0]]).cross(mesh.points[f[2]] - mesh.points[f[0]]);
     const Vec3 c = (mesh.points[f[0]] + mesh.points[f[1]] + mesh.points[f[2]]) / 3.0;
     EXPECT_GT(n.dot(c - Vec3(0.5, 0.5, 0.5)), 0.0);
     flux += n.dot(c);

@@ -92,7 +92,8 @@ Grid hexGrid(int n, const std::vector<int>& perm, bool mirrored, bool voxels)
 {
   Grid g;
   const int m = n + 1;
-  const auto id = [&](int i, int j, int k) { return perm[static_cast<std::size_t>(i + m * (j + m * k))]; };
+  const auto id = [&](int i, int j, int k)
+  { return perm[static_cast<std::size_t>(i + m * (j + m * k))]; };
   g.points.resize(static_cast<std::size_t>(m * m * m));
   for (int k = 0; k < m; ++k)
     for (int j = 0; j < m; ++j)
@@ -211,7 +212,8 @@ TEST(Tetrahedralizer, MixedMeshIsConforming)
   // [0,3]x[0,1]x[0,1]: a hexahedron, a cube cut into two wedges, and a cube cut into
   // pyramids around its centre, two of which are given as tetrahedra pairs.
   std::vector<Vec3> points;
-  const auto grid = [](int i, int j, int k) { return static_cast<std::int64_t>(i + 4 * (j + 2 * k)); };
+  const auto grid = [](int i, int j, int k)
+  { return static_cast<std::int64_t>(i + 4 * (j + 2 * k)); };
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 4; ++i)
@@ -219,16 +221,23 @@ TEST(Tetrahedralizer, MixedMeshIsConforming)
   const std::int64_t centre = static_cast<std::int64_t>(points.size());
   points.emplace_back(2.5, 0.5, 0.5);
   CellList cells;
-  cells.add(kVtkHexahedron, { grid(0, 0, 0), grid(1, 0, 0), grid(1, 1, 0), grid(0, 1, 0), grid(0, 0, 1),
-                              grid(1, 0, 1), grid(1, 1, 1), grid(0, 1, 1) });
+  cells.add(kVtkHexahedron,
+    { grid(0, 0, 0), grid(1, 0, 0), grid(1, 1, 0), grid(0, 1, 0), grid(0, 0, 1), grid(1, 0, 1),
+      grid(1, 1, 1), grid(0, 1, 1) });
   // Wedges: base triangle normal pointing away from the top (VTK), i.e. clockwise seen from +z.
-  cells.add(kVtkWedge, { grid(1, 0, 0), grid(2, 1, 0), grid(2, 0, 0), grid(1, 0, 1), grid(2, 1, 1), grid(2, 0, 1) });
-  cells.add(kVtkWedge, { grid(1, 0, 0), grid(1, 1, 0), grid(2, 1, 0), grid(1, 0, 1), grid(1, 1, 1), grid(2, 1, 1) });
+  cells.add(kVtkWedge,
+    { grid(1, 0, 0), grid(2, 1, 0), grid(2, 0, 0), grid(1, 0, 1), grid(2, 1, 1), grid(2, 0, 1) });
+  cells.add(kVtkWedge,
+    { grid(1, 0, 0), grid(1, 1, 0), grid(2, 1, 0), grid(1, 0, 1), grid(1, 1, 1), grid(2, 1, 1) });
   // Pyramids: base normal towards the apex (the centre).
-  cells.add(kVtkPyramid, { grid(2, 0, 0), grid(2, 1, 0), grid(2, 1, 1), grid(2, 0, 1), centre }); // x = 2
-  cells.add(kVtkPyramid, { grid(3, 0, 0), grid(3, 0, 1), grid(3, 1, 1), grid(3, 1, 0), centre }); // x = 3
-  cells.add(kVtkPyramid, { grid(2, 0, 0), grid(3, 0, 0), grid(3, 1, 0), grid(2, 1, 0), centre }); // z = 0
-  cells.add(kVtkPyramid, { grid(2, 0, 1), grid(2, 1, 1), grid(3, 1, 1), grid(3, 0, 1), centre }); // z = 1
+  cells.add(
+    kVtkPyramid, { grid(2, 0, 0), grid(2, 1, 0), grid(2, 1, 1), grid(2, 0, 1), centre }); // x = 2
+  cells.add(
+    kVtkPyramid, { grid(3, 0, 0), grid(3, 0, 1), grid(3, 1, 1), grid(3, 1, 0), centre }); // x = 3
+  cells.add(
+    kVtkPyramid, { grid(2, 0, 0), grid(3, 0, 0), grid(3, 1, 0), grid(2, 1, 0), centre }); // z = 0
+  cells.add(
+    kVtkPyramid, { grid(2, 0, 1), grid(2, 1, 1), grid(3, 1, 1), grid(3, 0, 1), centre }); // z = 1
   // y = 0 and y = 1 pyramids as two tets each (any diagonal: those faces are boundary).
   cells.add(kVtkTetra, { grid(3, 0, 0), grid(2, 0, 0), grid(3, 0, 1), centre });
   cells.add(kVtkTetra, { grid(3, 0, 1), grid(2, 0, 0), grid(2, 0, 1), centre });
