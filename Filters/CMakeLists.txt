@@ -3,7 +3,7 @@
 set(classes
   vtkAnalyticMetric
   vtkMetricMeshQuality
-)
+  vtkMetricAlignedMesher)
 
 set(private_sources
   MetricAlignVTKConversion.cxx)

@@ -4,4 +4,5 @@ paraview_add_plugin(MetricAlign
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/../Filters/vtk.module"
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/AnalyticMetric.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/MetricMeshQuality.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricMeshQuality.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricAlignedMesher.xml")

@@ -1,9 +1,7 @@
 // metricalign: command line front end to MetricAlign (quality, analytic metric, box, adapt).
 #include "MetricAlignArrayNames.h"
 #include "vtkAnalyticMetric.h"
-#ifdef METRICALIGN_WITH_MESHER
 #include "vtkMetricAlignedMesher.h"
-#endif
 #include "vtkMetricMeshQuality.h"
 
 #include "vtkCellData.h"
@@ -12,6 +10,7 @@
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkOutputWindow.h"
 #include "vtkPointData.h"
@@ -179,7 +178,7 @@ void writeGrid(vtkUnstructuredGrid* grid, const std::string& path)
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetFileName(path.c_str());
     writer->SetInputData(grid);
-    writer->SetDataModeToAppended();
+    writer->SetDataModeToBinary();
     writer->SetCompressorTypeToZLib();
     ok = writer->Write();
   }
@@ -368,10 +367,6 @@ int runBox(const Arguments& args, CollectingOutputWindow*)
 
 int runAdapt(const Arguments& args, CollectingOutputWindow* log)
 {
-#ifndef METRICALIGN_WITH_MESHER
-  (void)args; (void)log;
-  throw std::runtime_error("adapt is not built yet");
-#else
   if (args.positional.size() != 1 || !args.has("-o"))
   {
     throw std::runtime_error("adapt needs IN and -o OUT.vtu");
@@ -421,13 +416,14 @@ int runAdapt(const Arguments& args, CollectingOutputWindow* log)
     writeText(args.get("--json"), json);
   }
   return 0;
-#endif
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
+  // Errors reach the user as one line; VTK's own logger would print each one with a banner.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   vtkNew<CollectingOutputWindow> log;
   vtkOutputWindow::SetInstance(log);
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
