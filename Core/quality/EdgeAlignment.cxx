@@ -96,14 +96,17 @@ double alignmentAngleDeg(const LogFrame& frame, const Vec3& v, double tieRatio)
 
 double alignmentAngleDegFromLog(const Metric& logTensor, const Vec3& v, double tieRatio)
 {
-  const ShiftedSpectrum sp = shiftedSpectrum(logTensor);
+  return alignmentAngleDegFromSpectrum(shiftedSpectrum(logTensor), v, std::log(tieRatio));
+}
+
+double alignmentAngleDegFromSpectrum(const ShiftedSpectrum& sp, const Vec3& v, double logTie)
+{
   const Vec3& mu = sp.mu;
   const Vec3 s = sp.forms(v);
   if (!(s[0] > 0.0) || !std::isfinite(s[0] + s[1] + s[2]))
   {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const double logTie = std::log(tieRatio);
   const bool tie01 = mu[0] - mu[1] <= logTie;
   const bool tie12 = mu[1] - mu[2] <= logTie;
   if (tie01 && tie12)
@@ -124,19 +127,23 @@ double alignmentAngleDegFromLog(const Metric& logTensor, const Vec3& v, double t
     const int a = tie01 ? 2 : 0;
     const int p = tie01 ? 0 : 1;
     const double qa = projection(a);
-    const double axis = std::exp(mu[a]) * qa;
-    // On the plane, exp is the linear interpolant through (mu_p, mu_p+1):
-    // |P e|^2 = e^mu_q (s0 - qa) + e[mu_p, mu_q] (v.B(I - P_a)v - mu_q (s0 - qa)), q = p + 1.
+    // On the plane, exp is the linear interpolant through (mu_p, mu_q), q = p + 1:
+    // |P e|^2 = e^mu_q (s0 - qa) + e[mu_p, mu_q] (v.B(I - P_a)v - mu_q (s0 - qa)).
+    // mu sums to 0, so e^mu_a = 1 / (e^mu_p e^mu_q): one exp and one expm1 in all.
+    const double gap = mu[p] - mu[p + 1];
+    const double eq = std::exp(mu[p + 1]);
+    const double em = std::expm1(gap);
+    const double divided = gap > 0.0 ? eq * (em / gap) : eq;
+    const double axis = qa / (eq * eq * (1.0 + em));
     const double rest = s[0] - qa;
-    const double plane = std::max(0.0, std::exp(mu[p + 1]) * rest +
-        expDividedDifference(mu[p], mu[p + 1]) * (s[1] - mu[a] * qa - mu[p + 1] * rest));
+    const double plane =
+      std::max(0.0, eq * rest + divided * (s[1] - mu[a] * qa - mu[p + 1] * rest));
     return plane >= axis ? angleDeg(plane, axis) : angleDeg(axis, plane);
   }
-  double e2[3];
-  for (int i = 0; i < 3; ++i)
-  {
-    e2[i] = std::exp(mu[i]) * projection(i);
-  }
+  // mu sums to 0 (the spectrum is of the trace-free part): e^mu_2 = 1 / (e^mu_0 e^mu_1).
+  const double w0 = std::exp(mu[0]);
+  const double w1 = std::exp(mu[1]);
+  const double e2[3] = { w0 * projection(0), w1 * projection(1), projection(2) / (w0 * w1) };
   int best = 0;
   for (int i = 1; i < 3; ++i)
   {

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "metric/Metric.h"
+#include "quality/SymmetricSpectrum.h"
 
 namespace metricalign
 {
@@ -43,6 +44,10 @@ double alignmentAngleDeg(const LogFrame& frame, const Vec3& v, double tieRatio =
 /// only (SymmetricSpectrum.h): several times cheaper than logFrame() + alignmentAngleDeg(),
 /// equal up to round-off (~1e-5 deg near 0 for eigenvalue ratios of 1e4).
 double alignmentAngleDegFromLog(const Metric& logTensor, const Vec3& v, double tieRatio = 1.01);
+
+/// Fast path core: the metric is exp(tau I + B) for the shifted spectrum `sp`; logTie =
+/// ln(tieRatio) (callers measuring many edges compute it once).
+double alignmentAngleDegFromSpectrum(const ShiftedSpectrum& sp, const Vec3& v, double logTie);
 
 /// Alignment angle (degrees) of v in a constant metric.
 double alignmentAngleDeg(const Metric& metric, const Vec3& v, double tieRatio = 1.01);

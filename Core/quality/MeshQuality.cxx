@@ -29,11 +29,14 @@ double secondsSince(Clock::time_point start)
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-/// Per point data computed once: log M and sqrt(det M).
-struct PointData
+/// Everything a tet or edge reads from a point, computed once and packed into two cache
+/// lines so that the random gathers of the edge and cell passes touch one record per vertex.
+struct alignas(64) PointRecord
 {
-  std::vector<Metric> logMetric;
-  std::vector<double> sqrtDet;
+  Vec3 position;
+  double sqrtDet;
+  Metric metric;
+  Metric logMetric;
 };
 
 int threadCount(const MeshQualityOptions& options)
@@ -58,81 +61,89 @@ void validate(const std::vector<Vec3>& points, const std::vector<Metric>& metric
   }
 }
 
-PointData computePointData(const std::vector<Metric>& metrics, int threads, ProgressObserver& progress)
+std::vector<PointRecord> computePointRecords(const std::vector<Vec3>& points,
+  const std::vector<Metric>& metrics, int threads, ProgressObserver& progress)
 {
-  PointData d;
-  d.logMetric.resize(metrics.size());
-  d.sqrtDet.resize(metrics.size());
-  parallelChunks(metrics.size(), kChunk, threads, { progress, 0.0, 0.1, "point metrics" },
+  std::vector<PointRecord> records(points.size());
+  parallelChunks(points.size(), kChunk, threads, { progress, 0.0, 0.1, "point metrics" },
     [&](std::size_t first, std::size_t last) {
       for (std::size_t i = first; i < last; ++i)
       {
-        d.logMetric[i] = logOf(metrics[i]);
-        d.sqrtDet[i] = std::sqrt(std::max(0.0, metrics[i].determinant()));
+        PointRecord& r = records[i];
+        r.position = points[i];
+        r.metric = metrics[i];
+        r.logMetric = logOf(metrics[i]);
+        r.sqrtDet = std::sqrt(std::max(0.0, metrics[i].determinant()));
       }
     });
-  return d;
+  return records;
 }
 
-EdgeMeasures computeEdgeMeasures(const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
-  const PointData& pd, const MeshEdges& topology, const MeshQualityOptions& options, int threads,
-  ProgressObserver& progress)
+EdgeMeasures computeEdgeMeasures(const std::vector<PointRecord>& pts, const MeshEdges& topology,
+  const MeshQualityOptions& options, int threads, ProgressObserver& progress)
 {
   const std::size_t n = topology.edges.size();
   EdgeMeasures m;
   m.length.resize(n);
   m.alignmentDeg.resize(n);
+  const double logTie = std::log(options.eigenvalueTieRatio);
   parallelChunks(n, kChunk, threads, { progress, 0.2, 0.6, "edge measures" },
     [&](std::size_t first, std::size_t last) {
       for (std::size_t e = first; e < last; ++e)
       {
-        const int a = topology.edges[e][0];
-        const int b = topology.edges[e][1];
-        const Vec3 v = points[b] - points[a];
-        m.length[e] = edgeLengthFromEnds(metrics[a].length(v), metrics[b].length(v));
+        const PointRecord& a = pts[topology.edges[e][0]];
+        const PointRecord& b = pts[topology.edges[e][1]];
+        const Vec3 v = b.position - a.position;
+        m.length[e] = edgeLengthFromEnds(std::sqrt(std::max(0.0, quadraticForm(a.metric, v))),
+          std::sqrt(std::max(0.0, quadraticForm(b.metric, v))));
         Metric meanLog;
         for (int k = 0; k < 6; ++k)
         {
-          meanLog[k] = 0.5 * (pd.logMetric[a][k] + pd.logMetric[b][k]);
+          meanLog[k] = 0.5 * (a.logMetric[k] + b.logMetric[k]);
         }
-        m.alignmentDeg[e] = alignmentAngleDegFromLog(meanLog, v, options.eigenvalueTieRatio);
+        m.alignmentDeg[e] = alignmentAngleDegFromSpectrum(shiftedSpectrum(meanLog), v, logTie);
       }
     });
   return m;
 }
 
 /// Everything a cell needs from its 4 vertices and 6 edges.
-void computeCell(std::size_t t, const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
-  const PointData& pd, const std::array<int, 4>& tet, const std::array<int, 6>& edgeIds,
-  const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
+void computeCell(std::size_t t, const std::vector<PointRecord>& pts, const std::array<int, 4>& tet,
+  const std::array<int, 6>& edgeIds, const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
 {
-  const std::array<Vec3, 4> p{ { points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]] } };
+  const PointRecord* r[4] = { &pts[tet[0]], &pts[tet[1]], &pts[tet[2]], &pts[tet[3]] };
+  const std::array<Vec3, 4> p{ { r[0]->position, r[1]->position, r[2]->position, r[3]->position } };
   const double volume = tetVolume(p[0], p[1], p[2], p[3]);
   int largest = 0;
-  double sqrtDetSum = pd.sqrtDet[tet[0]];
-  Metric meanLog = pd.logMetric[tet[0]];
+  double sqrtDetSum = r[0]->sqrtDet;
+  Metric meanLog = r[0]->logMetric;
   for (int i = 1; i < 4; ++i)
   {
-    const double sd = pd.sqrtDet[tet[i]];
-    largest = sd > pd.sqrtDet[tet[largest]] ? i : largest;
+    const double sd = r[i]->sqrtDet;
+    largest = sd > r[largest]->sqrtDet ? i : largest;
     sqrtDetSum += sd;
     for (int k = 0; k < 6; ++k)
     {
-      meanLog[k] += pd.logMetric[tet[i]][k];
+      meanLog[k] += r[i]->logMetric[k];
     }
   }
   const std::array<Vec3, 6> d = tetEdgeVectors(p);
-  c.meanRatio[t] = meanRatio(volume, pd.sqrtDet[tet[largest]], edgeLengthsSquared(metrics[tet[largest]], d));
+  std::array<double, 6> lm;
+  for (int e = 0; e < 6; ++e)
+  {
+    lm[e] = quadraticForm(r[largest]->metric, d[e]);
+  }
+  c.meanRatio[t] = meanRatio(volume, r[largest]->sqrtDet, lm);
   for (int k = 0; k < 6; ++k)
   {
     meanLog[k] *= 0.25;
   }
   // Angles are scale-free: exp(B) of the shifted mean log stands for the cell-mean metric.
-  const ExpQuadraticForm cellMetric = expQuadraticForm(meanLog);
+  const Metric cellMetric = expOfShifted(expQuadraticForm(meanLog));
   std::array<double, 6> l2;
   for (int e = 0; e < 6; ++e)
   {
-    l2[e] = cellMetric(d[e]);
+    l2[e] = quadraticForm(cellMetric, d[e]);
   }
   c.orthogonalityDeviationDeg[t] = orthogonalityDeviationDeg(l2);
   c.metricVolume[t] = volume * 0.25 * sqrtDetSum;
@@ -163,8 +174,8 @@ void computeCell(std::size_t t, const std::vector<Vec3>& points, const std::vect
   c.alignedEdgeCount[t] = aligned;
 }
 
-CellQuality computeCells(const std::vector<Vec3>& points, const std::vector<Metric>& metrics,
-  const PointData& pd, const std::vector<std::array<int, 4>>& tets, const MeshEdges& topology,
+CellQuality computeCells(const std::vector<PointRecord>& pts,
+  const std::vector<std::array<int, 4>>& tets, const MeshEdges& topology,
   const EdgeMeasures& em, const MeshQualityOptions& options, int threads, ProgressObserver& progress)
 {
   const std::size_t n = tets.size();
@@ -179,8 +190,7 @@ CellQuality computeCells(const std::vector<Vec3>& points, const std::vector<Metr
     [&](std::size_t first, std::size_t last) {
       for (std::size_t t = first; t < last; ++t)
       {
-        computeCell(t, points, metrics, pd, tets[t], topology.tetEdges[t], em,
-          options.alignedAngleDeg, c);
+        computeCell(t, pts, tets[t], topology.tetEdges[t], em, options.alignedAngleDeg, c);
       }
     });
   return c;
@@ -247,7 +257,7 @@ MeshQualityResult computeMeshQuality(const std::vector<Vec3>& points,
   const int threads = threadCount(options);
   MeshQualityResult r;
   auto start = Clock::now();
-  const PointData pd = computePointData(pointMetrics, threads, progress);
+  const std::vector<PointRecord> pts = computePointRecords(points, pointMetrics, threads, progress);
   r.timings.points = secondsSince(start);
 
   start = Clock::now();
@@ -260,11 +270,11 @@ MeshQualityResult computeMeshQuality(const std::vector<Vec3>& points,
   progress.progress(0.2, "edge extraction");
 
   start = Clock::now();
-  r.edges = computeEdgeMeasures(points, pointMetrics, pd, r.topology, options, threads, progress);
+  r.edges = computeEdgeMeasures(pts, r.topology, options, threads, progress);
   r.timings.edges = secondsSince(start);
 
   start = Clock::now();
-  r.cells = computeCells(points, pointMetrics, pd, tets, r.topology, r.edges, options, threads, progress);
+  r.cells = computeCells(pts, tets, r.topology, r.edges, options, threads, progress);
   r.timings.cells = secondsSince(start);
 
   start = Clock::now();

@@ -22,7 +22,9 @@ Vec3 traceFreeEigenvalues(const Metric& b)
   }
   const double p = std::sqrt(p2);
   // det(B / p) / 2 is the cosine of 3 phi; clamp the round-off outside [-1, 1].
-  const double r = std::clamp(b.determinant() / (2.0 * p2 * p), -1.0, 1.0);
+  const double det = b[0] * (b[1] * b[2] - b[4] * b[4]) - b[3] * (b[3] * b[2] - b[4] * b[5]) +
+    b[5] * (b[3] * b[4] - b[1] * b[5]);
+  const double r = std::clamp(det / (2.0 * p2 * p), -1.0, 1.0);
   const double phi = std::acos(r) / 3.0;
   // cos(phi + 2 pi / 3) = -cos(phi) / 2 - sin(phi) sqrt(3) / 2, with phi in [0, pi / 3].
   const double c = std::cos(phi);
@@ -52,13 +54,6 @@ ShiftedSpectrum shiftedSpectrum(const Metric& s)
   }
   sp.mu = traceFreeEigenvalues(sp.b);
   return sp;
-}
-
-Vec3 ShiftedSpectrum::forms(const Vec3& v) const
-{
-  const Vec3 bv(b[0] * v[0] + b[3] * v[1] + b[5] * v[2], b[3] * v[0] + b[1] * v[1] + b[4] * v[2],
-    b[5] * v[0] + b[4] * v[1] + b[2] * v[2]);
-  return Vec3(v.squaredNorm(), v.dot(bv), bv.squaredNorm());
 }
 
 namespace
@@ -94,7 +89,8 @@ ExpQuadraticForm expQuadraticForm(const Metric& s)
   const double spread = mu[0] - mu[2];
   if (spread > 1e-6)
   {
-    q.f012 = (q.f01 - expDividedDifference(mu[1], mu[2], e1, std::exp(mu[2]))) / spread;
+    // mu sums to 0 (B is trace-free), so e^mu_2 needs no exp.
+    q.f012 = (q.f01 - expDividedDifference(mu[1], mu[2], e1, 1.0 / (e0 * e1))) / spread;
   }
   else
   {
@@ -110,6 +106,31 @@ double ExpQuadraticForm::operator()(const Vec3& v) const
   const Vec3& mu = spectrum.mu;
   return f0 * s[0] + f01 * (s[1] - mu[0] * s[0]) +
     f012 * (s[2] - (mu[0] + mu[1]) * s[1] + mu[0] * mu[1] * s[0]);
+}
+
+} // namespace metricalign
+
+namespace metricalign
+{
+
+Metric expOfShifted(const ExpQuadraticForm& q)
+{
+  const Vec3& mu = q.spectrum.mu;
+  const Metric& b = q.spectrum.b;
+  const double c2 = q.f012;
+  const double c1 = q.f01 - c2 * (mu[0] + mu[1]);
+  const double c0 = q.f0 - q.f01 * mu[0] + c2 * mu[0] * mu[1];
+  // B^2 of a symmetric B, VTK order (XX, YY, ZZ, XY, YZ, XZ).
+  const double b2[6] = { b[0] * b[0] + b[3] * b[3] + b[5] * b[5],
+    b[3] * b[3] + b[1] * b[1] + b[4] * b[4], b[5] * b[5] + b[4] * b[4] + b[2] * b[2],
+    b[0] * b[3] + b[3] * b[1] + b[5] * b[4], b[3] * b[5] + b[1] * b[4] + b[4] * b[2],
+    b[0] * b[5] + b[3] * b[4] + b[5] * b[2] };
+  Metric e;
+  for (int i = 0; i < 6; ++i)
+  {
+    e[i] = c1 * b[i] + c2 * b2[i] + (i < 3 ? c0 : 0.0);
+  }
+  return e;
 }
 
 } // namespace metricalign

@@ -31,7 +31,12 @@ struct ShiftedSpectrum
   double tau = 0.0;
   Vec3 mu = Vec3::Zero();
   /// s0 = v.v, s1 = v.Bv, s2 = Bv.Bv.
-  Vec3 forms(const Vec3& v) const;
+  Vec3 forms(const Vec3& v) const
+  {
+    const Vec3 bv(b[0] * v[0] + b[3] * v[1] + b[5] * v[2], b[3] * v[0] + b[1] * v[1] + b[4] * v[2],
+      b[5] * v[0] + b[4] * v[1] + b[2] * v[2]);
+    return Vec3(v.squaredNorm(), v.dot(bv), bv.squaredNorm());
+  }
 };
 
 ShiftedSpectrum shiftedSpectrum(const Metric& s);
@@ -47,6 +52,17 @@ struct ExpQuadraticForm
 };
 
 ExpQuadraticForm expQuadraticForm(const Metric& s);
+
+/// exp(B) = c0 I + c1 B + c2 B^2 as a tensor (the Newton form expanded; same round-off order as
+/// ExpQuadraticForm, cheaper when many vectors are measured).
+Metric expOfShifted(const ExpQuadraticForm& form);
+
+/// v^T S v for a symmetric tensor in VTK order (inline: hot in the quality loops).
+inline double quadraticForm(const Metric& s, const Vec3& v)
+{
+  return s[0] * v[0] * v[0] + s[1] * v[1] * v[1] + s[2] * v[2] * v[2] +
+    2.0 * (s[3] * v[0] * v[1] + s[4] * v[1] * v[2] + s[5] * v[0] * v[2]);
+}
 
 /// e[a, b] = (e^a - e^b) / (a - b), stable for a close to b.
 double expDividedDifference(double a, double b);

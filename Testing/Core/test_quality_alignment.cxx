@@ -169,6 +169,10 @@ TEST(SymmetricSpectrum, EigenvaluesAndExpForm)
   const Metric e = Metric::fromEigen(Vec3(std::exp(2.5 - tau), std::exp(-1.0 - tau), std::exp(-3.0 - tau)), R);
   const Vec3 v(0.3, -1.2, 0.7);
   EXPECT_NEAR(q(v), e.lengthSquared(v), 1e-12 * e.lengthSquared(v));
+  const Metric ex = expOfShifted(q);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_NEAR(ex[i], e[i], 1e-12 * std::abs(e[0])) << i;
+  EXPECT_NEAR(quadraticForm(ex, v), e.lengthSquared(v), 1e-12 * e.lengthSquared(v));
   // Repeated eigenvalues use the confluent divided differences.
   const Metric t = Metric::fromEigen(Vec3(1.0, 1.0, 1.0), R);
   EXPECT_NEAR(expQuadraticForm(t)(v), v.squaredNorm(), 1e-12);
