@@ -14,10 +14,10 @@ namespace
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-/// Angle between e and the eigenspace with squared projection `proj2`, complement `comp2`.
+/// Angle between e and the eigenspace with squared projection `proj2` >= complement `comp2`.
 double angleDeg(double proj2, double comp2)
 {
-  return std::atan2(std::sqrt(comp2), std::sqrt(proj2)) * kRadToDeg;
+  return proj2 > 0.0 ? std::atan(std::sqrt(comp2 / proj2)) * kRadToDeg : 0.0;
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <thread>
 
 namespace metricalign
@@ -113,7 +114,9 @@ void computeCell(std::size_t t, const std::vector<PointRecord>& pts, const std::
 {
   const PointRecord* r[4] = { &pts[tet[0]], &pts[tet[1]], &pts[tet[2]], &pts[tet[3]] };
   const std::array<Vec3, 4> p{ { r[0]->position, r[1]->position, r[2]->position, r[3]->position } };
-  const double volume = tetVolume(p[0], p[1], p[2], p[3]);
+  const std::array<Vec3, 6> d = tetEdgeVectors(p);
+  // Same arithmetic as tetVolume(): (p1 - p0) . ((p2 - p0) x (p3 - p0)) / 6.
+  const double volume = d[0].dot(d[1].cross(d[2])) / 6.0;
   int largest = 0;
   double sqrtDetSum = r[0]->sqrtDet;
   Metric meanLog = r[0]->logMetric;
@@ -127,7 +130,6 @@ void computeCell(std::size_t t, const std::vector<PointRecord>& pts, const std::
       meanLog[k] += r[i]->logMetric[k];
     }
   }
-  const std::array<Vec3, 6> d = tetEdgeVectors(p);
   std::array<double, 6> lm;
   for (int e = 0; e < 6; ++e)
   {
@@ -201,7 +203,8 @@ double fraction(std::size_t part, std::size_t whole)
   return whole ? static_cast<double>(part) / static_cast<double>(whole) : kNaN;
 }
 
-QualitySummary summarise(const MeshQualityResult& r, std::size_t numPoints, const MeshQualityOptions& options)
+QualitySummary summarise(const MeshQualityResult& r, std::size_t numPoints,
+  const MeshQualityOptions& options, int threads, ProgressObserver& progress)
 {
   QualitySummary s;
   s.vertices = numPoints;
@@ -230,11 +233,18 @@ QualitySummary summarise(const MeshQualityResult& r, std::size_t numPoints, cons
   s.alignedEdgeFraction = fraction(aligned, s.edges);
   s.qualityBelow01Fraction = fraction(below, s.tets);
   s.tetsPerComplexity = s.complexity > 0.0 ? static_cast<double>(s.tets) / s.complexity : kNaN;
-  s.edgeLength = computeStatistic(r.edges.length);
-  s.alignment = computeStatistic(r.edges.alignmentDeg);
-  s.meanRatio = computeStatistic(r.cells.meanRatio);
-  s.orthogonality = computeStatistic(r.cells.orthogonalityDeviationDeg);
-  s.metricVolume = computeStatistic(r.cells.metricVolume);
+  // Five independent statistics: one task each (any thread computes the same values).
+  const std::pair<Statistic*, const std::vector<double>*> tasks[] = { { &s.edgeLength, &r.edges.length },
+    { &s.alignment, &r.edges.alignmentDeg }, { &s.meanRatio, &r.cells.meanRatio },
+    { &s.orthogonality, &r.cells.orthogonalityDeviationDeg },
+    { &s.metricVolume, &r.cells.metricVolume } };
+  parallelChunks(5, 1, threads, { progress, 0.9, 0.98, "statistics" },
+    [&](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i)
+      {
+        *tasks[i].first = computeStatistic(*tasks[i].second);
+      }
+    });
   return s;
 }
 
@@ -278,7 +288,7 @@ MeshQualityResult computeMeshQuality(const std::vector<Vec3>& points,
   r.timings.cells = secondsSince(start);
 
   start = Clock::now();
-  r.summary = summarise(r, points.size(), options);
+  r.summary = summarise(r, points.size(), options, threads, progress);
   r.histograms = makeHistograms(r, options.histogramBins);
   r.timings.summary = secondsSince(start);
   progress.progress(1.0, "quality summary");

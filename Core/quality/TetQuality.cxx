@@ -14,9 +14,11 @@ namespace
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-/// Local edge id of the vertex pair (i, j), i != j.
-constexpr int kEdgeOfPair[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 3, -1, 5 },
-  { 2, 4, 5, -1 } };
+/// Per vertex, its 3 angles as (edge a, edge b, opposite edge) local edge ids: the angle
+/// between edges a and b at the vertex, whose third side is the opposite edge.
+constexpr int kCornerAngles[4][3][3] = { { { 0, 1, 3 }, { 1, 2, 5 }, { 0, 2, 4 } },
+  { { 0, 3, 1 }, { 3, 4, 5 }, { 0, 4, 2 } }, { { 1, 3, 0 }, { 3, 5, 4 }, { 1, 5, 2 } },
+  { { 2, 4, 0 }, { 4, 5, 3 }, { 2, 5, 1 } } };
 
 } // namespace
 
@@ -64,37 +66,24 @@ double meanRatio(const std::array<Vec3, 4>& p, const Metric& m)
 
 double orthogonalityDeviationDeg(const std::array<double, 6>& l2)
 {
-  for (double v : l2)
+  std::array<double, 6> inverse;
+  for (int e = 0; e < 6; ++e)
   {
-    if (!(v > 0.0))
+    if (!(l2[e] > 0.0))
     {
       return std::numeric_limits<double>::quiet_NaN();
     }
+    inverse[e] = 1.0 / l2[e];
   }
+  // Squared cosines compared directly: one square root at the end instead of twelve.
   double best = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 4; ++i)
+  for (const auto& corner : kCornerAngles)
   {
-    // The three other vertices j < k < m of vertex i.
-    int o[3];
-    int n = 0;
-    for (int j = 0; j < 4; ++j)
-    {
-      if (j != i)
-      {
-        o[n++] = j;
-      }
-    }
-    // Compare squared cosines: one square root at the end instead of twelve.
     double worst = 0.0;
-    for (int a = 0; a < 3; ++a)
+    for (const auto& angle : corner)
     {
-      const int j = o[a];
-      const int k = o[(a + 1) % 3];
-      const double lij = l2[kEdgeOfPair[i][j]];
-      const double lik = l2[kEdgeOfPair[i][k]];
-      const double ljk = l2[kEdgeOfPair[j][k]];
-      const double dot2 = lij + lik - ljk;
-      worst = std::max(worst, dot2 * dot2 / (4.0 * lij * lik));
+      const double dot2 = l2[angle[0]] + l2[angle[1]] - l2[angle[2]];
+      worst = std::max(worst, 0.25 * dot2 * dot2 * inverse[angle[0]] * inverse[angle[1]]);
     }
     best = std::min(best, worst);
   }

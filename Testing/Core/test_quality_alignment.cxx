@@ -155,6 +155,31 @@ TEST(EdgeAlignment, EdgeUsesLogEuclideanMean)
   EXPECT_NEAR(edgeAlignmentDeg(la, lb, R * Vec3(hm[0], 0.0, hm[2])), 45.0, 1e-6);
 }
 
+TEST(SymmetricSpectrum, EigenvaluesMatchIterativeSolver)
+{
+  std::mt19937 g(11);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  double worst = 0.0;
+  for (int s = 0; s < 20000; ++s)
+  {
+    Vec3 ev(u(g), u(g), u(g));
+    if (s % 3 == 0)
+      ev[1] = ev[0]; // exact double eigenvalue (largest or middle after sorting)
+    else if (s % 3 == 1)
+      ev[2] = ev[1] + 1e-7;
+    const Mat3 R = Eigen::AngleAxisd(u(g), randomUnit(g)).toRotationMatrix();
+    const Metric m = Metric::fromEigen(ev, R);
+    Eigen::SelfAdjointEigenSolver<Mat3> solver(m.matrix());
+    const Vec3 mu = symmetricEigenvalues(m);
+    for (int i = 0; i < 3; ++i)
+      worst = std::max(worst, std::abs(mu[i] - solver.eigenvalues()[2 - i]));
+    ASSERT_GE(mu[0], mu[1]);
+    ASSERT_GE(mu[1], mu[2]);
+  }
+  // Near-double roots are resolved to ~sqrt(eps) |S| (they are ties for the alignment anyway).
+  EXPECT_LT(worst, 1e-6);
+}
+
 TEST(SymmetricSpectrum, EigenvaluesAndExpForm)
 {
   const Mat3 R = someRotation();
