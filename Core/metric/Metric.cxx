@@ -161,11 +161,22 @@ Metric logOf(const Metric& metric)
 
 Metric expOf(const Metric& logMetric)
 {
-  MetricEigen e = decompose(logMetric);
-  // decompose() rescales by the max magnitude, which is fine for a log tensor too
-  // (entries may be negative; eigenvalues of a symmetric matrix are real).
-  Vec3 l = e.lambda.array().exp();
-  return Metric::fromEigen(l, e.R);
+  // A log tensor's eigenvalues are O(1..50) of either sign: the closed-form solver's absolute
+  // accuracy is what exp() needs, so decompose()'s relative-accuracy fallback is not wanted here.
+  // Only a non-orthonormal basis (nearly repeated eigenvalues) falls back to the iterative solver.
+  const Mat3 a = logMetric.matrix();
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(a);
+  Mat3 R = solver.eigenvectors();
+  Vec3 lambda = solver.eigenvalues();
+  const double orthoError = (R.transpose() * R - Mat3::Identity()).cwiseAbs().maxCoeff();
+  if (!(orthoError <= 1e-10))
+  {
+    solver.compute(a);
+    R = solver.eigenvectors();
+    lambda = solver.eigenvalues();
+  }
+  return Metric::fromEigen(lambda.array().exp(), R);
 }
 
 double edgeLengthFromEnds(double la, double lb)

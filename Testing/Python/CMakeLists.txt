@@ -34,7 +34,7 @@ foreach (test_script IN LISTS metricalign_python_tests)
       LABELS "gui" TIMEOUT 600)
   else ()
     add_test(NAME "python.${test_name}"
-      COMMAND ${runner} "${METRICALIGN_PVPYTHON}" --force-offscreen-rendering "${test_script}"
+      COMMAND ${runner} "${METRICALIGN_PVPYTHON}" "${test_script}"
       WORKING_DIRECTORY "${work_dir}")
     set_tests_properties("python.${test_name}" PROPERTIES
       ENVIRONMENT "${python_env}" LABELS "python" TIMEOUT 600)
