@@ -40,6 +40,12 @@ public:
   ProgressObserver& progress;
   const char* stage = "";
   std::size_t maxVertices = 0;
+  /// Input interior points are removed after placement: they do not block candidates.
+  std::size_t inputVertexCount = 0;
+  bool transient(int v) const
+  {
+    return static_cast<std::size_t>(v) < inputVertexCount && mesh.kind[v] == VertexKind::Interior;
+  }
 
   Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
 
@@ -52,6 +58,16 @@ public:
     }
   }
 
+  /// Cached mean ratio of live tet t.
+  double tetQuality(int t)
+  {
+    double& q = mesh.qualityCache[t];
+    if (q < 0.0)
+    {
+      q = quality(mesh.tets[t]);
+    }
+    return q;
+  }
   /// Mean ratio of the tet with vertex ids v (0 if not certainly positive).
   double quality(const std::array<int, 4>& v) const;
   /// Same, with vertex `moved` at position p with metric m (for trial moves).

@@ -157,6 +157,7 @@ void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
   std::sort(edgeFaces.begin(), edgeFaces.end());
   const double cosFeature = std::cos(featureAngleDeg * M_PI / 180.0);
   ridgeEdges.clear();
+  nonManifoldEdges.clear();
   std::vector<std::vector<int>> faceNbr(bf.size());
   for (std::size_t s = 0; s < edgeFaces.size();)
   {
@@ -166,6 +167,15 @@ void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
       ++e;
     }
     bool ridge = e - s != 2;
+    int domainFaces = 0;
+    for (std::size_t k = s; k < e; ++k)
+    {
+      domainFaces += bf[edgeFaces[k].second].otherTet < 0 ? 1 : 0;
+    }
+    if (domainFaces > 2)
+    {
+      nonManifoldEdges.insert(edgeFaces[s].first);
+    }
     if (!ridge)
     {
       const BFace& f1 = bf[edgeFaces[s].second];

@@ -47,6 +47,10 @@ public:
   void addRidgeEdge(int a, int b) { ridgeEdges.insert(edgeKey(a, b)); }
   void removeRidgeEdge(int a, int b) { ridgeEdges.erase(edgeKey(a, b)); }
 
+  /// Edges of more than two domain-boundary faces (e.g. two cubes sharing an edge): their tets
+  /// form several fans, so they are never split (they stay ridges between corners).
+  bool isNonManifoldEdge(int a, int b) const { return nonManifoldEdges.count(edgeKey(a, b)) > 0; }
+
   std::size_t ridgeEdgeCount() const { return ridgeEdges.size(); }
   std::size_t cornerCount() const { return corners.size(); }
   const std::vector<int>& cornerVertices() const { return corners; }
@@ -60,6 +64,7 @@ private:
   std::vector<int> triTag;
   std::vector<std::array<Vec3, 2>> segs;
   std::unordered_set<std::uint64_t> ridgeEdges;
+  std::unordered_set<std::uint64_t> nonManifoldEdges;
   std::vector<int> corners;
 
   // Uniform grid of primitives (triangles then segments, segment ids offset by tris.size()).

@@ -83,7 +83,8 @@ InsertStatus insertPoint(
   // Cheap rejection on the containing tet first.
   for (int i = 0; i < 4; ++i)
   {
-    if (ctx.distance(p, m, mesh.tets[t0][i]) < minDistance)
+    const int w = mesh.tets[t0][i];
+    if (!ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
     {
       return InsertStatus::TooClose;
     }
@@ -223,7 +224,8 @@ InsertStatus insertPoint(
       }
       for (int j = 0; j < 4; ++j)
       {
-        if (j != i && ctx.distance(p, m, mesh.tets[t][j]) < minDistance)
+        const int w = mesh.tets[t][j];
+        if (j != i && !ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
         {
           return InsertStatus::TooClose;
         }

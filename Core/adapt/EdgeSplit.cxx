@@ -22,6 +22,10 @@ double metricMidpointParameter(double la, double lb)
 int splitEdge(AdaptContext& ctx, int a, int b, double minQuality)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  if (ctx.boundary.isNonManifoldEdge(a, b))
+  {
+    return -1;
+  }
   std::vector<int> shell;
   mesh.shell(a, b, shell);
   if (shell.empty())
@@ -110,7 +114,7 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality)
     }
     return -1;
   };
-  if (!ok || !mesh.replace(shell, added, tagOf))
+  if (!ok || !mesh.replace(shell, added, tagOf, true))
   {
     mesh.popVertex();
     return -1;

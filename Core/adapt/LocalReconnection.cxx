@@ -1,6 +1,7 @@
 #include "adapt/LocalReconnection.h"
 
 #include <algorithm>
+#include <unordered_set>
 
 namespace metricalign
 {
@@ -97,11 +98,18 @@ bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& she
 }
 } // namespace
 
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain)
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::vector<int> shell, ring;
-  mesh.shell(a, b, shell);
+  if (startTet >= 0)
+  {
+    mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    mesh.shell(a, b, shell);
+  }
   if (shell.size() < 3 || shell.size() > 7 || !orderedRing(mesh, a, b, shell, ring))
   {
     return false;
@@ -109,7 +117,7 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain)
   double oldMin = 1e300;
   for (int t : shell)
   {
-    oldMin = std::min(oldMin, ctx.quality(mesh.tets[t]));
+    oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
   const int n = static_cast<int>(ring.size());
   // q(i, k, j): the two tets on triangle (c_i, c_k, c_j), i < k < j.
@@ -204,7 +212,7 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
       f[k++] = mesh.tets[t][j];
     }
   }
-  const double oldMin = std::min(ctx.quality(mesh.tets[t]), ctx.quality(mesh.tets[n]));
+  const double oldMin = std::min(ctx.tetQuality(t), ctx.tetQuality(n));
   // Orient the ring so that (d, e, r0, r1) is positive if the configuration is valid.
   std::array<int, 3> r = f;
   if (ctx.quality({ { d, e, r[0], r[1] } }) <= 0.0)
@@ -246,7 +254,7 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   {
     if (mesh.alive(t))
     {
-      const double q = ctx.quality(mesh.tets[t]);
+      const double q = ctx.tetQuality(t);
       if (q < threshold)
       {
         bad.push_back({ q, t });
@@ -255,6 +263,7 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   }
   std::sort(bad.begin(), bad.end());
   std::size_t count = 0;
+  std::unordered_set<std::uint64_t> tried; // membership only: order-independent
   for (const auto& [q0, t] : bad)
   {
     ctx.poll();
@@ -269,7 +278,10 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
     {
       static constexpr int ea[6] = { 0, 0, 0, 1, 1, 2 };
       static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
-      done = swapEdge(ctx, v[ea[e]], v[eb[e]], minGain);
+      if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])).second)
+      {
+        done = swapEdge(ctx, v[ea[e]], v[eb[e]], minGain, t);
+      }
     }
     for (int i = 0; i < 4 && !done; ++i)
     {

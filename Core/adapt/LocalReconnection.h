@@ -18,7 +18,7 @@ namespace metricalign
 {
 
 /// Tries to remove edge (a, b) by an edge swap; true if done.
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain);
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 
 /// Tries the 2-3 swap of face i of tet t; true if done.
 bool swapFace(AdaptContext& ctx, int t, int i, double minGain);

@@ -101,7 +101,7 @@ void summarise(AdaptContext& ctx)
     {
       continue;
     }
-    const double q = ctx.quality(mesh.tets[t]);
+    const double q = ctx.tetQuality(t);
     qsum += q;
     ++nt;
     if (q < qmin)
@@ -285,20 +285,36 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     stats.corners = boundary.cornerCount();
     adaptSurface(ctx);
 
-    timer.begin("placement", 0.2);
+    // The coarse input's interior points are removed (before placement where collapses
+    // allow, after it for the rest) so that they neither block nor distort the new points.
+    timer.begin("cleanup", 0.15);
     const std::size_t inputCount = pts.size();
+    ctx.inputVertexCount = inputCount;
+    auto coarsePoints = [&]() {
+      std::vector<int> coarse;
+      for (std::size_t v = 0; v < inputCount; ++v)
+      {
+        if (mesh.kind[v] == VertexKind::Interior && mesh.vertexTet[v] >= 0)
+        {
+          coarse.push_back(static_cast<int>(v));
+        }
+      }
+      return coarse;
+    };
+    for (int round = 0; round < 3; ++round)
+    {
+      if (removeVertices(ctx, coarsePoints()) == 0)
+      {
+        break;
+      }
+    }
+
+    timer.begin("placement", 0.2);
     placeVolumePoints(ctx);
 
     timer.begin("cleanup", 0.5);
-    std::vector<int> coarse;
-    for (std::size_t v = 0; v < inputCount; ++v)
-    {
-      if (mesh.kind[v] == VertexKind::Interior && mesh.vertexTet[v] >= 0)
-      {
-        coarse.push_back(static_cast<int>(v));
-      }
-    }
-    removeVertices(ctx, coarse);
+    removeVertices(ctx, coarsePoints());
+    ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
     OptimizationBands bands;

@@ -57,6 +57,7 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
   neighbours.assign(n, { { -1, -1, -1, -1 } });
   faceTag.assign(n, { { -1, -1, -1, -1 } });
   region.assign(n, 0);
+  qualityCache.assign(n, -1.0);
   if (tetRegion && tetRegion->size() == n)
   {
     region = *tetRegion;
@@ -101,6 +102,65 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
     s = e;
   }
   return manifold;
+}
+
+bool MutableTetMesh::checkConsistency(std::string* why) const
+{
+  auto fail = [&](const std::string& m) {
+    if (why)
+    {
+      *why = m;
+    }
+    return false;
+  };
+  for (int t = 0; t < static_cast<int>(tets.size()); ++t)
+  {
+    if (!alive(t))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int n = neighbours[t][i];
+      if (n < 0)
+      {
+        if (faceTag[t][i] < 0)
+        {
+          return fail("untagged boundary face at tet " + std::to_string(t));
+        }
+        continue;
+      }
+      if (!alive(n))
+      {
+        return fail("tet " + std::to_string(t) + " points to dead tet " + std::to_string(n));
+      }
+      int back = -1;
+      for (int j = 0; j < 4; ++j)
+      {
+        if (neighbours[n][j] == t)
+        {
+          back = j;
+        }
+      }
+      if (back < 0 || faceKey(n, back) != faceKey(t, i))
+      {
+        return fail("asymmetric adjacency between tets " + std::to_string(t) + " and " + std::to_string(n));
+      }
+      if ((faceTag[t][i] >= 0) != (faceTag[n][back] >= 0))
+      {
+        return fail("face tagged on one side only at tet " + std::to_string(t));
+      }
+    }
+  }
+  for (int v = 0; v < static_cast<int>(vertexTet.size()); ++v)
+  {
+    const int t = vertexTet[v];
+    if (t >= 0 && (!alive(t) || localIndex(t, v) < 0))
+    {
+      return fail("vertexTet of " + std::to_string(v) + " is stale");
+    }
+  }
+  return true;
 }
 
 int MutableTetMesh::addVertex(const Vec3& p, const Metric& m, VertexKind k)
@@ -186,6 +246,32 @@ void MutableTetMesh::shell(int a, int b, std::vector<int>& out)
   }
 }
 
+void MutableTetMesh::shellFrom(int start, int a, int b, std::vector<int>& out)
+{
+  out.clear();
+  const unsigned s = nextStamp();
+  out.push_back(start);
+  tetStamp[start] = s;
+  for (std::size_t k = 0; k < out.size(); ++k)
+  {
+    const int t = out[k];
+    for (int i = 0; i < 4; ++i)
+    {
+      const int v = tets[t][i];
+      if (v == a || v == b)
+      {
+        continue; // only the two faces containing both a and b
+      }
+      const int n = neighbours[t][i];
+      if (n >= 0 && tetStamp[n] != s)
+      {
+        tetStamp[n] = s;
+        out.push_back(n);
+      }
+    }
+  }
+}
+
 void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
 {
   std::vector<int> b;
@@ -246,10 +332,12 @@ int MutableTetMesh::allocTet()
   neighbours.push_back({ { -1, -1, -1, -1 } });
   faceTag.push_back({ { -1, -1, -1, -1 } });
   region.push_back(0);
+  qualityCache.push_back(-1.0);
   return static_cast<int>(tets.size()) - 1;
 }
 
-bool MutableTetMesh::matchFaces(const std::vector<int>& removed, const std::vector<NewTet>& added)
+bool MutableTetMesh::matchFaces(
+  const std::vector<int>& removed, const std::vector<NewTet>& added, bool splitsBoundary)
 {
   const unsigned s = nextStamp();
   for (int t : removed)
@@ -310,7 +398,7 @@ bool MutableTetMesh::matchFaces(const std::vector<int>& removed, const std::vect
     {
       return false;
     }
-    if (count == 1 && sides[a].tet < 0)
+    if (count == 1 && sides[a].tet < 0 && !(splitsBoundary && outer[~sides[a].tet].outsideTet < 0))
     {
       return false; // an outer face left uncovered
     }
@@ -349,6 +437,7 @@ void MutableTetMesh::commit(
     const int t = slots[k];
     tets[t] = added[k].v;
     region[t] = added[k].region;
+    qualityCache[t] = -1.0;
     neighbours[t] = { { -1, -1, -1, -1 } };
     for (int i = 0; i < 4; ++i)
     {

@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace metricalign
@@ -47,6 +48,9 @@ public:
   std::vector<std::array<int, 4>> neighbours;
   std::vector<std::array<int, 4>> faceTag;
   std::vector<int> region;
+  /// Cached mean ratio per tet slot (< 0: unknown). New tets start unknown; whoever moves a
+  /// vertex must reset the cache of its ball.
+  std::vector<double> qualityCache;
 
   /// Builds adjacency from positive, conforming tets. Faces shared by 3+ tets (not a
   /// manifold mesh) make it return false.
@@ -64,6 +68,8 @@ public:
   void ball(int v, std::vector<int>& out);
   /// Tets containing edge (a, b).
   void shell(int a, int b, std::vector<int>& out);
+  /// Same, walking only around the edge from tet `start` (which must contain it).
+  void shellFrom(int start, int a, int b, std::vector<int>& out);
   /// All unique edges (a < b), sorted.
   void edges(std::vector<std::array<int, 2>>& out) const;
   /// Distinct vertices adjacent to v (sorted).
@@ -78,12 +84,19 @@ public:
   /// separates two regions, must lie on an old tagged face: `tagOf(face)` returns its tag
   /// (or < 0 to refuse). Returns false (mesh untouched) if the new tets do not close up
   /// exactly against the outer faces. Orientation is NOT checked here: callers check first.
+  /// `splitsBoundary`: outer faces on the domain boundary may be left uncovered (an edge or
+  /// face split replaces them by smaller unmatched new faces).
   template <class TagFn>
-  bool replace(const std::vector<int>& removed, const std::vector<NewTet>& added, TagFn tagOf);
+  bool replace(const std::vector<int>& removed, const std::vector<NewTet>& added, TagFn tagOf,
+    bool splitsBoundary = false);
   bool replace(const std::vector<int>& removed, const std::vector<NewTet>& added)
   {
     return replace(removed, added, [](const std::array<int, 3>&) { return -1; });
   }
+
+  /// Full consistency check (adjacency symmetric and matching, boundary faces tagged,
+  /// vertexTet valid). For tests and debugging: O(n). `why` receives the first problem.
+  bool checkConsistency(std::string* why) const;
 
   /// Vertex ids of face i of tet t, sorted ascending (a key).
   std::array<int, 3> faceKey(int t, int i) const;
@@ -113,7 +126,7 @@ private:
   std::vector<int> slots;
 
   int allocTet();
-  bool matchFaces(const std::vector<int>& removed, const std::vector<NewTet>& added);
+  bool matchFaces(const std::vector<int>& removed, const std::vector<NewTet>& added, bool splitsBoundary);
   void commit(const std::vector<int>& removed, const std::vector<NewTet>& added,
     const std::vector<int>& pendingTags);
   std::vector<int> pending;
@@ -139,9 +152,9 @@ inline std::array<int, 3> sortedKey(int a, int b, int c)
 
 template <class TagFn>
 bool MutableTetMesh::replace(
-  const std::vector<int>& removed, const std::vector<NewTet>& added, TagFn tagOf)
+  const std::vector<int>& removed, const std::vector<NewTet>& added, TagFn tagOf, bool splitsBoundary)
 {
-  if (!matchFaces(removed, added))
+  if (!matchFaces(removed, added, splitsBoundary))
   {
     return false;
   }

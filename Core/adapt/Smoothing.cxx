@@ -23,7 +23,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
   double oldMin = 1e300;
   for (int t : ballV)
   {
-    oldMin = std::min(oldMin, ctx.quality(mesh.tets[t]));
+    oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
   mesh.vertexNeighbours(v, nbrs);
   const Vec3 x = mesh.points[v];
@@ -79,6 +79,10 @@ bool smoothVertex(AdaptContext& ctx, int v)
     {
       mesh.points[v] = p;
       mesh.setMetric(v, m);
+      for (int t : ballV)
+      {
+        mesh.qualityCache[t] = -1.0;
+      }
       ++ctx.stats.smoothed;
       return true;
     }
@@ -93,7 +97,7 @@ std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
   std::vector<char> mark(mesh.points.size(), 0);
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
-    if (mesh.alive(t) && ctx.quality(mesh.tets[t]) < qualityBelow)
+    if (mesh.alive(t) && ctx.tetQuality(t) < qualityBelow)
     {
       for (int v : mesh.tets[t])
       {

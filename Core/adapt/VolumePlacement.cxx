@@ -82,18 +82,15 @@ std::size_t placeFromFaces(AdaptContext& ctx, bool aligned)
       continue;
     }
     ++inserted;
+    // The new point's faces, each seen from its own new tet, join the front.
     for (int t : newTets)
     {
       const int lp = mesh.localIndex(t, pv);
-      const int n = mesh.neighbours[t][lp];
-      if (n >= 0 && mesh.faceTag[t][lp] < 0)
+      for (int j = 0; j < 4; ++j)
       {
-        for (int j = 0; j < 4; ++j)
+        if (j != lp)
         {
-          if (mesh.neighbours[n][j] == t)
-          {
-            front.push_back({ n, j, mesh.faceKey(n, j) });
-          }
+          front.push_back({ t, j, mesh.faceKey(t, j) });
         }
       }
     }
@@ -104,12 +101,58 @@ std::size_t placeFromFaces(AdaptContext& ctx, bool aligned)
 std::size_t placeOrthogonal(AdaptContext& ctx)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  // One seed per connected component, so that each component grows one consistent lattice
+  // (seeds at every boundary point would grow lattices at incommensurate offsets that
+  // collide). The seed is the centroid of the component's tet of densest metric, so the
+  // lattice is regular where the metric asks for most points.
   std::deque<int> front;
-  for (int v = 0; v < static_cast<int>(mesh.points.size()); ++v)
+  std::vector<int> component(mesh.tets.size(), -1);
+  std::vector<int> seedTets;
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
-    if (mesh.kind[v] != VertexKind::Interior && mesh.vertexTet[v] >= 0)
+    if (!mesh.alive(t) || component[t] >= 0)
     {
-      front.push_back(v);
+      continue;
+    }
+    const int c = static_cast<int>(seedTets.size());
+    int best = t;
+    double bestDensity = -1.0;
+    std::vector<int> stack{ t };
+    component[t] = c;
+    while (!stack.empty())
+    {
+      const int u = stack.back();
+      stack.pop_back();
+      double density = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        density += mesh.sqrtDet[mesh.tets[u][i]];
+        const int n = mesh.neighbours[u][i];
+        if (n >= 0 && component[n] < 0)
+        {
+          component[n] = c;
+          stack.push_back(n);
+        }
+      }
+      if (density > bestDensity || (density == bestDensity && u < best))
+      {
+        bestDensity = density;
+        best = u;
+      }
+    }
+    seedTets.push_back(best);
+  }
+  for (int t : seedTets)
+  {
+    Vec3 g = Vec3::Zero();
+    for (int v : mesh.tets[t])
+    {
+      g += 0.25 * mesh.points[v];
+    }
+    int pv = -1;
+    if (insertPoint(ctx, g, t, 0.0, &pv) == InsertStatus::Inserted)
+    {
+      front.push_back(pv);
     }
   }
   const double s = ctx.options.orthogonalSpacing;

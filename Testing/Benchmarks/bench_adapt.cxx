@@ -3,7 +3,7 @@
 // vertices; each pass's output with the analytic metric re-evaluated at its points is the next
 // pass's input; up to --passes passes (stops early once the tet count changes < 2%).
 // Usage: bench_adapt [--case cube-linear|polar-1|all] [--h0 X|all] [--placement
-//   standard|aligned|orthogonal|all] [--passes N] [--background] [--scaling] [--quick]
+//   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--background] [--scaling] [--quick]
 // Default: cube-linear and polar-1 at h0 = 0.01, every placement, 3 passes (about 1-2 min).
 #include "../Core/test_adapt_meshes.h"
 
@@ -53,7 +53,7 @@ struct PassFigures
 };
 
 void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, PointPlacement placement,
-  int passes, bool background)
+  int passes, bool background, int iters)
 {
   const AnalyticMetric analytic(kind, h0, 0.1);
   testmesh::Mesh box = testmesh::box(10, 10, 10);
@@ -76,6 +76,8 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     background ? "40^3 BackgroundMesh (interpolated)" : "AnalyticMetric (direct)");
   AdaptOptions opt;
   opt.placement = placement;
+  if (iters >= 0)
+    opt.maxIterations = iters;
   std::size_t lastTets = 0;
   for (int pass = 1; pass <= passes; ++pass)
   {
@@ -108,6 +110,7 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     std::printf("   stages:");
     for (const auto& [name, t] : r.stats.stageSeconds)
       std::printf(" %s %.2f", name.c_str(), t);
+    std::printf(" | rejected close %zu other %zu", r.stats.rejectedTooClose, r.stats.rejectedOutside);
     std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n", r.stats.inserted,
       r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
     std::fflush(stdout);
@@ -167,6 +170,7 @@ int main(int argc, char** argv)
 {
   std::string caseArg = "all", placementArg = "all", h0Arg = "0.01";
   int passes = 3;
+  int iters = -1;
   bool background = false, scaling = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -180,6 +184,8 @@ int main(int argc, char** argv)
       h0Arg = next();
     else if (a == "--passes")
       passes = std::stoi(next());
+    else if (a == "--iters")
+      iters = std::stoi(next());
     else if (a == "--background")
       background = true;
     else if (a == "--scaling")
@@ -187,7 +193,7 @@ int main(int argc, char** argv)
     else
     {
       std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
-                  "standard|aligned|orthogonal|all] [--passes N] [--background] [--scaling]\n",
+                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--background] [--scaling]\n",
         argv[0]);
       return a == "--help" ? 0 : 1;
     }
@@ -217,6 +223,6 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(name, kind, h0, p, passes, background);
+        runCase(name, kind, h0, p, passes, background, iters);
   return 0;
 }

@@ -1,0 +1,370 @@
+// Tests of the metric-aligned mesher (adaptMesh and its placement strategies).
+#include "test_adapt_meshes.h"
+
+#include "adapt/MeshAdapter.h"
+#include "adapt/PointPlacement.h"
+#include "metric/AnalyticMetric.h"
+#include "quality/MeshQuality.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+using namespace metricalign;
+
+namespace
+{
+AdaptResult run(const testmesh::Mesh& m, const MetricField& f, PointPlacement placement,
+  const std::vector<int>* regions = nullptr, int iterations = 10)
+{
+  AdaptInput in;
+  in.points = &m.points;
+  in.tets = &m.tets;
+  in.tetRegion = regions;
+  in.metric = &f;
+  AdaptOptions o;
+  o.placement = placement;
+  o.maxIterations = iterations;
+  NullProgress np;
+  return adaptMesh(in, o, np);
+}
+
+/// True when p lies on the surface of the unit box.
+bool onBoxSurface(const Vec3& p, const Vec3& lo, const Vec3& hi)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (std::abs(p[k] - lo[k]) < 1e-12 || std::abs(p[k] - hi[k]) < 1e-12)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void expectValid(const AdaptResult& r, double volume)
+{
+  ASSERT_TRUE(r.ok) << r.message;
+  const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+  EXPECT_EQ(v.nonPositive, 0u);
+  EXPECT_EQ(v.nonManifold, 0u);
+  EXPECT_NEAR(v.volume, volume, 1e-9);
+  // Every point is used and every boundary face reported.
+  std::vector<int> used(r.points.size(), 0);
+  for (const auto& t : r.tets)
+    for (int p : t)
+      used[p] = 1;
+  for (int u : used)
+    EXPECT_EQ(u, 1);
+  // Every domain boundary face is reported (interface faces come on top).
+  EXPECT_LE(v.boundaryFaces, r.boundaryFaces.size());
+}
+
+bool hasPoint(const AdaptResult& r, const Vec3& p)
+{
+  for (const Vec3& q : r.points)
+    if ((q - p).norm() < 1e-14)
+      return true;
+  return false;
+}
+} // namespace
+
+TEST(AdaptPlacement, StandardPointIsTheIdealUnitTetApex)
+{
+  // Isotropic metric of size 0.1: the ideal point of a unit (in metric) equilateral face in the
+  // plane z = 0 is sqrt(2/3) * 0.1 above its centroid, on the inside.
+  const double h = 0.1;
+  const Metric m = Metric::isotropic(h);
+  const std::array<Vec3, 3> f{ { Vec3(0, 0, 0), Vec3(h, 0, 0), Vec3(0.5 * h, std::sqrt(0.75) * h, 0) } };
+  Vec3 p;
+  ASSERT_TRUE(facePlacement(f, Vec3(0, 0, 1), m, false, p));
+  const Vec3 g = (f[0] + f[1] + f[2]) / 3.0;
+  EXPECT_NEAR((p - g).norm(), std::sqrt(2.0 / 3.0) * h, 1e-14);
+  EXPECT_GT(p[2], 0.0);
+  // The four points form a regular tet: all six metric lengths are 1.
+  for (const Vec3& q : f)
+    EXPECT_NEAR(m.length(p - q), 1.0, 1e-12);
+  // Inside on the other side flips it.
+  ASSERT_TRUE(facePlacement(f, Vec3(0, 0, -1), m, false, p));
+  EXPECT_LT(p[2], 0.0);
+}
+
+TEST(AdaptPlacement, StandardFollowsTheMetricNormalAlignedFollowsTheAxis)
+{
+  // Metric with sizes (1, 1, 0.01) rotated by 30 deg about x: for a tilted face the metric
+  // normal is not a principal direction, the aligned point is exactly along one.
+  const Mat3 R = Eigen::AngleAxisd(M_PI / 6, Vec3::UnitX()).toRotationMatrix();
+  const Metric m = Metric::fromSizes(Vec3(0.3, 0.2, 0.1), R);
+  const std::array<Vec3, 3> f{ { Vec3(0, 0, 0), Vec3(0.2, 0, 0.05), Vec3(0, 0.2, 0.02) } };
+  const Vec3 inside(0.1, 0.1, 1.0);
+  Vec3 ps, pa;
+  ASSERT_TRUE(facePlacement(f, inside, m, false, ps));
+  ASSERT_TRUE(facePlacement(f, inside, m, true, pa));
+  const Vec3 g = (f[0] + f[1] + f[2]) / 3.0;
+  const MetricEigen e = decompose(m);
+  // Aligned: offset parallel to the smallest-size axis (col 0), metric length <= 1.
+  // The chosen axis k maximises |n' . e_k| with n' the metric-space normal; since
+  // n' ~ L^-1 (u x w), that is |(u x w) . e_k| h_k.
+  const Vec3 uw = (f[1] - f[0]).cross(f[2] - f[0]);
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(uw.dot(e.R.col(i))) * e.sizes()[i] > std::abs(uw.dot(e.R.col(k))) * e.sizes()[k])
+      k = i;
+  const Vec3 da = pa - g;
+  EXPECT_NEAR(std::abs(da.normalized().dot(e.R.col(k))), 1.0, 1e-12);
+  EXPECT_GT(da.dot(inside - g), 0.0);
+  EXPECT_LE(m.length(da), 1.0 + 1e-12);
+  EXPECT_GE(m.length(da), kUnitTetHeight - 1e-12);
+  // Standard: metric length exactly sqrt(2/3), orthogonal in metric space to the face.
+  const Vec3 ds = ps - g;
+  EXPECT_NEAR(m.length(ds), kUnitTetHeight, 1e-12);
+  const Mat3 M = m.matrix();
+  EXPECT_NEAR(ds.dot(M * (f[1] - f[0])), 0.0, 1e-9);
+  EXPECT_NEAR(ds.dot(M * (f[2] - f[0])), 0.0, 1e-9);
+  EXPECT_LT(std::abs(ds.normalized().dot(e.R.col(k))), 0.99);
+}
+
+TEST(AdaptPlacement, OrthogonalStepsAreUnitStepsAlongPrincipalAxes)
+{
+  const Mat3 R = Eigen::AngleAxisd(0.4, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Metric m = Metric::fromSizes(Vec3(0.01, 0.1, 0.5), R);
+  const Vec3 x(0.3, 0.2, 0.1);
+  const auto pts = orthogonalPlacement(x, m, 0.8);
+  for (int k = 0; k < 6; ++k)
+  {
+    const Vec3 d = pts[k] - x;
+    EXPECT_NEAR(m.length(d), 0.8, 1e-10);
+    const MetricEigen e = decompose(m);
+    EXPECT_NEAR(std::abs(d.normalized().dot(e.R.col(k / 2))), 1.0, 1e-10);
+  }
+}
+
+TEST(Adapt, CubeIsValidBoundaryOnSurfaceCornersKept)
+{
+  const testmesh::Mesh cube = testmesh::box(3, 3, 3);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.15, 0.15);
+  for (PointPlacement p : { PointPlacement::Standard, PointPlacement::Aligned, PointPlacement::Orthogonal })
+  {
+    const AdaptResult r = run(cube, metric, p);
+    expectValid(r, 1.0);
+    EXPECT_GT(r.tets.size(), 300u);
+    for (const auto& f : r.boundaryFaces)
+    {
+      // The three points of a boundary face lie on one face of the cube.
+      bool common = false;
+      for (int k = 0; k < 3; ++k)
+      {
+        for (double c : { 0.0, 1.0 })
+        {
+          bool all = true;
+          for (int v : f)
+            all = all && std::abs(r.points[v][k] - c) < 1e-12;
+          common = common || all;
+        }
+      }
+      EXPECT_TRUE(common);
+    }
+    for (int x : { 0, 1 })
+      for (int y : { 0, 1 })
+        for (int z : { 0, 1 })
+          EXPECT_TRUE(hasPoint(r, Vec3(x, y, z)));
+    // Ridge points lie on the cube's edges (two coordinates at 0 or 1).
+    for (std::size_t v = 0; v < r.points.size(); ++v)
+    {
+      if (r.pointKind[v] >= 2)
+      {
+        int onFaces = 0;
+        for (int k = 0; k < 3; ++k)
+          onFaces += (std::abs(r.points[v][k]) < 1e-12 || std::abs(r.points[v][k] - 1) < 1e-12) ? 1 : 0;
+        EXPECT_GE(onFaces, 2);
+      }
+      if (r.pointKind[v] >= 1)
+        EXPECT_TRUE(onBoxSurface(r.points[v], Vec3(0, 0, 0), Vec3(1, 1, 1)));
+    }
+    EXPECT_EQ(r.stats.corners, 8u);
+  }
+}
+
+TEST(Adapt, LShapeIsValidAndKeepsItsTwelveCorners)
+{
+  // 2x2x1 cells minus one: an L-shaped prism with 12 corners (two of them on the reflex edge).
+  const testmesh::Mesh l = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.5),
+    [](int i, int j, int) { return !(i == 1 && j == 1); });
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.12, 0.12);
+  const AdaptResult r = run(l, metric, PointPlacement::Orthogonal);
+  expectValid(r, 0.375);
+  EXPECT_EQ(r.stats.corners, 12u);
+  for (const Vec3& c : { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0.5, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 1, 0),
+         Vec3(0, 1, 0), Vec3(0.5, 0.5, 0.5), Vec3(1, 0.5, 0.5), Vec3(0, 1, 0.5) })
+    EXPECT_TRUE(hasPoint(r, c)) << c.transpose();
+}
+
+TEST(Adapt, RegionsKeepTheirInterface)
+{
+  const testmesh::Mesh cube = testmesh::box(4, 2, 2);
+  std::vector<int> regions;
+  for (const auto& t : cube.tets)
+  {
+    const double cx = 0.25 * (cube.points[t[0]][0] + cube.points[t[1]][0] + cube.points[t[2]][0] + cube.points[t[3]][0]);
+    regions.push_back(cx < 0.5 ? 1 : 2);
+  }
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.15, 0.15);
+  const AdaptResult r = run(cube, metric, PointPlacement::Standard, &regions);
+  expectValid(r, 1.0);
+  double v1 = 0, v2 = 0;
+  for (std::size_t t = 0; t < r.tets.size(); ++t)
+  {
+    const auto& v = r.tets[t];
+    const double vol = tetVolume(r.points[v[0]], r.points[v[1]], r.points[v[2]], r.points[v[3]]);
+    (r.tetRegion[t] == 1 ? v1 : v2) += vol;
+  }
+  EXPECT_NEAR(v1, 0.5, 1e-9);
+  EXPECT_NEAR(v2, 0.5, 1e-9);
+  // Interface faces (between the regions) all lie on the plane x = 0.5.
+  std::size_t interface = 0;
+  for (std::size_t f = 0; f < r.boundaryFaces.size(); ++f)
+  {
+    const auto& v = r.boundaryFaces[f];
+    bool onPlane = true;
+    for (int p : v)
+      onPlane = onPlane && std::abs(r.points[p][0] - 0.5) < 1e-12;
+    bool onBox = false;
+    for (int c = 0; c < 3; ++c)
+      for (double x : { 0.0, 1.0 })
+      {
+        bool all = true;
+        for (int p : v)
+          all = all && std::abs(r.points[p][c] - x) < 1e-12;
+        onBox = onBox || all;
+      }
+    EXPECT_TRUE(onPlane || onBox);
+    interface += onPlane ? 1 : 0;
+  }
+  EXPECT_GT(interface, 20u);
+}
+
+TEST(Adapt, TwoCubesSharingAnEdgeStayValid)
+{
+  // Non-manifold boundary: the cubes [0,1]^2x[0,1] and [1,2]^2x[0,1] share the edge x=y=1.
+  const testmesh::Mesh m = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(2, 2, 1),
+    [](int i, int j, int) { return i == j; });
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.25, 0.25);
+  const AdaptResult r = run(m, metric, PointPlacement::Standard);
+  expectValid(r, 2.0);
+  EXPECT_TRUE(hasPoint(r, Vec3(1, 1, 0)));
+  EXPECT_TRUE(hasPoint(r, Vec3(1, 1, 1)));
+}
+
+TEST(Adapt, OrthogonalAlignsMoreThanStandard)
+{
+  const testmesh::Mesh box = testmesh::box(5, 5, 5);
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.1);
+  auto aligned = [&](PointPlacement p) {
+    const AdaptResult r = run(box, metric, p);
+    EXPECT_TRUE(r.ok);
+    std::vector<Metric> m;
+    for (const Vec3& x : r.points)
+      m.push_back(metric.at(x));
+    NullProgress np;
+    MeshQualityOptions qo;
+    qo.threads = 1;
+    return computeMeshQuality(r.points, r.tets, m, qo, np).summary.alignedEdgeFraction;
+  };
+  const double s = aligned(PointPlacement::Standard);
+  const double o = aligned(PointPlacement::Orthogonal);
+  EXPECT_GT(o, s + 0.05) << "orthogonal " << o << " standard " << s;
+}
+
+TEST(Adapt, Deterministic)
+{
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Polar1, 0.02, 0.15);
+  for (PointPlacement p : { PointPlacement::Standard, PointPlacement::Orthogonal })
+  {
+    const AdaptResult a = run(box, metric, p);
+    const AdaptResult b = run(box, metric, p);
+    ASSERT_TRUE(a.ok && b.ok);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    ASSERT_EQ(a.tets, b.tets);
+    for (std::size_t i = 0; i < a.points.size(); ++i)
+      ASSERT_EQ(a.points[i], b.points[i]);
+  }
+}
+
+namespace
+{
+class AbortAfter final : public ProgressObserver
+{
+public:
+  explicit AbortAfter(int n)
+    : left(n)
+  {
+  }
+  bool shouldAbort() override { return --left < 0; }
+  int left;
+};
+} // namespace
+
+TEST(Adapt, AbortIsHonoured)
+{
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.05, 0.05);
+  for (int n : { 0, 3, 50 })
+  {
+    AdaptInput in;
+    in.points = &box.points;
+    in.tets = &box.tets;
+    in.metric = &metric;
+    AbortAfter observer(n);
+    const AdaptResult r = adaptMesh(in, AdaptOptions(), observer);
+    EXPECT_FALSE(r.ok);
+    EXPECT_EQ(r.message, "aborted");
+  }
+}
+
+TEST(Adapt, RefusesHugePredictedOutput)
+{
+  const testmesh::Mesh box = testmesh::box(2, 2, 2);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 1e-3, 1e-3); // ~8.5e9 tets
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &metric;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("8485281"), std::string::npos) << r.message;
+  EXPECT_GT(r.stats.predictedTets, 8.4e9);
+}
+
+TEST(Adapt, RejectsInvertedInputWithAMessage)
+{
+  testmesh::Mesh box = testmesh::box(2, 2, 2);
+  std::swap(box.tets[3][0], box.tets[3][1]);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.2, 0.2);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &metric;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("tet 3"), std::string::npos) << r.message;
+}
+
+TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
+{
+  // A slab thinner than one metric unit, and a 1e5:1 anisotropic metric.
+  const testmesh::Mesh slab = testmesh::box(3, 3, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.01));
+  const AnalyticMetric coarse(AnalyticMetricKind::Uniform, 0.2, 0.2);
+  expectValid(run(slab, coarse, PointPlacement::Orthogonal), 0.01);
+  class Aniso final : public MetricField
+  {
+  public:
+    Metric evaluate(const Vec3&, int*) const override { return Metric(1.0 / (0.3 * 0.3), 1.0 / (0.3 * 0.3), 1.0 / (3e-6 * 3e-6), 0, 0, 0); }
+  };
+  const Aniso aniso;
+  const testmesh::Mesh thin = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 1e-5));
+  expectValid(run(thin, aniso, PointPlacement::Standard), 1e-5);
+}
