@@ -1,5 +1,7 @@
 # The `metricalign` command line tool: the same Core through the same VTK filters, for batch use.
-add_executable(metricalign metricalign.cxx)
+# One Command*.cxx per sub-command group; the table of sub-commands is in metricalign.cxx.
+file(GLOB metricalign_cli_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cxx")
+add_executable(metricalign ${metricalign_cli_sources})
 target_link_libraries(metricalign PRIVATE
   MetricAlign::Filters
   MetricAlign::Core

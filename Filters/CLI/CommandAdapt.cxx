@@ -1,0 +1,76 @@
+#include "CliCommands.h"
+
+#include "CliSupport.h"
+#include "MetricAlignArrayNames.h"
+#include "vtkMetricAlignedMesher.h"
+#include "vtkMetricMeshQuality.h"
+
+#include "vtkDataObject.h"
+#include "vtkNew.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <chrono>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace metricalign
+{
+namespace cli
+{
+
+int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
+{
+  if (args.positional.size() != 1 || !args.has("-o"))
+  {
+    throw std::runtime_error("adapt needs IN and -o OUT.vtu");
+  }
+  auto grid = readGrid(args.positional[0]);
+  vtkNew<vtkMetricAlignedMesher> mesher;
+  mesher->SetInputData(grid);
+  selectMetric(mesher, grid, args.get("--metric"));
+  const std::string placement = args.get("--placement", "orthogonal");
+  if (placement == "standard")
+    mesher->SetPlacement(vtkMetricAlignedMesher::STANDARD);
+  else if (placement == "aligned")
+    mesher->SetPlacement(vtkMetricAlignedMesher::ALIGNED);
+  else if (placement == "orthogonal")
+    mesher->SetPlacement(vtkMetricAlignedMesher::ORTHOGONAL);
+  else
+    throw std::runtime_error("unknown --placement '" + placement + "'");
+  if (args.has("--feature-angle"))
+    mesher->SetFeatureAngle(args.number("--feature-angle", 30.0));
+  if (args.has("--max-iterations"))
+    mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 10)));
+  mesher->SetKeepInputBoundary(args.has("--keep-boundary"));
+  mesher->SetAllowLargeOutput(args.has("--allow-large"));
+  mesher->SetRepairMetric(args.has("--repair"));
+  mesher->SetComputeQuality(args.has("--quality"));
+  const auto start = std::chrono::steady_clock::now();
+  checkUpdate(mesher, log, "adapt");
+  const double adaptSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto* adapted = vtkUnstructuredGrid::SafeDownCast(mesher->GetOutputDataObject(0));
+  writeGrid(adapted, args.get("-o"));
+
+  vtkNew<vtkMetricMeshQuality> quality;
+  quality->SetInputData(adapted);
+  quality->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metricalign::names::Metric);
+  checkUpdate(quality, log, "quality of the adapted mesh");
+  const std::string summary = fieldString(quality->GetOutput(), metricalign::names::SummaryJson);
+  const std::string stats = fieldString(adapted, metricalign::names::AdaptSummaryJson);
+  std::ostringstream extra;
+  extra << "\"placement\": \"" << placement << "\",\n  \"seconds_total\": " << adaptSeconds
+        << ",\n  \"peak_rss_mb\": " << peakRssMb() << ",\n  \"adapt\": " << (stats.empty() ? "{}" : stats);
+  const std::string json = extendJson(summary, extra.str());
+  std::cout << json << "\n";
+  if (args.has("--json"))
+  {
+    writeText(args.get("--json"), json);
+  }
+  return 0;
+}
+
+} // namespace cli
+} // namespace metricalign
