@@ -184,7 +184,8 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     }
     return -1;
   };
-  if (!mesh.replace(ballA, added, tagOf))
+  // Boundary faces around a are replaced by faces around b (tags through tagOf).
+  if (!mesh.replace(ballA, added, tagOf, mesh.kind[a] != VertexKind::Interior))
   {
     return false;
   }
