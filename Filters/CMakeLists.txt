@@ -6,10 +6,12 @@ set(classes
   vtkMetricAlignedMesher)
 
 set(private_sources
-  MetricAlignVTKConversion.cxx)
+  MetricAlignVTKConversion.cxx
+  MetricQualityArrays.cxx)
 set(private_headers
   MetricAlignArrayNames.h
-  MetricAlignVTKConversion.h)
+  MetricAlignVTKConversion.h
+  MetricQualityArrays.h)
 
 vtk_module_add_module(MetricAlign::Filters
   FORCE_STATIC

@@ -2,6 +2,7 @@
 
 #include "MetricAlignArrayNames.h"
 #include "MetricAlignVTKConversion.h"
+#include "MetricQualityArrays.h"
 #include "adapt/MeshAdapter.h"
 #include "mesh/BackgroundMesh.h"
 #include "metric/MetricInterpolation.h"
@@ -12,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -69,6 +71,47 @@ void completeSteinerMetrics(const TetMesh& mesh, std::vector<Metric>& metrics)
   }
 }
 
+/// Boundary-region ids given on the input's 2D cells (triangles, and quads split along the
+/// diagonal through their smallest point id, as the tetrahedralisation splits them).
+void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName,
+  std::vector<std::array<int, 3>>& faces, std::vector<int>& tags)
+{
+  vtkDataArray* ids = arrayName ? input->GetCellData()->GetArray(arrayName) : nullptr;
+  if (!ids)
+  {
+    return;
+  }
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const int type = input->GetCellType(c);
+    if (type != VTK_TRIANGLE && type != VTK_QUAD)
+    {
+      continue;
+    }
+    const vtkIdType* p = nullptr;
+    vtkIdType n = 0;
+    input->GetCellPoints(c, n, p);
+    const int tag = static_cast<int>(ids->GetComponent(c, 0));
+    if (type == VTK_TRIANGLE)
+    {
+      faces.push_back({ static_cast<int>(p[0]), static_cast<int>(p[1]), static_cast<int>(p[2]) });
+      tags.push_back(tag);
+      continue;
+    }
+    int first = 0;
+    for (int k = 1; k < 4; ++k)
+    {
+      first = p[k] < p[first] ? k : first;
+    }
+    const int a = static_cast<int>(p[first]), b = static_cast<int>(p[(first + 1) % 4]),
+              d = static_cast<int>(p[(first + 2) % 4]), e = static_cast<int>(p[(first + 3) % 4]);
+    faces.push_back({ a, b, d });
+    faces.push_back({ a, d, e });
+    tags.push_back(tag);
+    tags.push_back(tag);
+  }
+}
+
 vtkSmartPointer<vtkPolyData> toVTKBoundary(const AdaptResult& result)
 {
   auto surface = vtkSmartPointer<vtkPolyData>::New();
@@ -111,11 +154,13 @@ vtkMetricAlignedMesher::vtkMetricAlignedMesher()
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
   this->SetRegionArrayName("RegionId");
+  this->SetBoundaryRegionArrayName("BoundaryRegion");
 }
 
 vtkMetricAlignedMesher::~vtkMetricAlignedMesher()
 {
   this->SetRegionArrayName(nullptr);
+  this->SetBoundaryRegionArrayName(nullptr);
 }
 
 int vtkMetricAlignedMesher::FillOutputPortInformation(int port, vtkInformation* info)
@@ -212,6 +257,14 @@ int vtkMetricAlignedMesher::RequestData(
   adaptInput.tets = &cells.mesh.tets;
   adaptInput.tetRegion = regions ? &tetRegion : nullptr;
   adaptInput.metric = &background;
+  std::vector<std::array<int, 3>> taggedFaces;
+  std::vector<int> faceTags;
+  collectTaggedFaces(input, this->BoundaryRegionArrayName, taggedFaces, faceTags);
+  if (!taggedFaces.empty())
+  {
+    adaptInput.taggedFaces = &taggedFaces;
+    adaptInput.faceTags = &faceTags;
+  }
   AdaptOptions options;
   options.placement = static_cast<PointPlacement>(this->Placement);
   options.featureAngleDeg = this->FeatureAngle;
@@ -255,6 +308,30 @@ int vtkMetricAlignedMesher::RequestData(
   json->InsertNextValue(result.stats.toJson());
   output->GetFieldData()->AddArray(json);
   boundary->ShallowCopy(toVTKBoundary(result));
+  if (this->ComputeQuality)
+  {
+    this->SetProgressText("measuring quality");
+    AlgorithmProgress qualityProgress(this, 0.9, 1.0);
+    MeshQualityOptions qualityOptions;
+    try
+    {
+      const MeshQualityResult quality = computeMeshQuality(
+        result.points, result.tets, result.pointMetrics, qualityOptions, qualityProgress);
+      std::vector<vtkIdType> identity(result.tets.size());
+      for (std::size_t t = 0; t < identity.size(); ++t)
+      {
+        identity[t] = static_cast<vtkIdType>(t);
+      }
+      addQualityArrays(output, quality, identity, output->GetNumberOfCells());
+      addQualitySummary(output->GetFieldData(), quality.summary);
+    }
+    catch (const AbortedError&)
+    {
+      output->Initialize();
+      boundary->Initialize();
+      return 1;
+    }
+  }
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -271,4 +348,6 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
   os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "")
      << "\n";
+  os << indent << "BoundaryRegionArrayName: "
+     << (this->BoundaryRegionArrayName ? this->BoundaryRegionArrayName : "") << "\n";
 }

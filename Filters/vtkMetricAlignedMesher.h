@@ -89,6 +89,14 @@ public:
   vtkGetStringMacro(RegionArrayName);
   ///@}
 
+  ///@{
+  /// Name of an optional integer cell array on the input's triangles/quads giving boundary-region
+  /// ids; they are carried to the output boundary ("BoundaryRegion" on output port 1). Without
+  /// it, regions are the ridge-bounded patches. Default "BoundaryRegion".
+  vtkSetStringMacro(BoundaryRegionArrayName);
+  vtkGetStringMacro(BoundaryRegionArrayName);
+  ///@}
+
 protected:
   vtkMetricAlignedMesher();
   ~vtkMetricAlignedMesher() override;
@@ -103,6 +111,7 @@ protected:
   bool RepairMetric = false;
   bool ComputeQuality = false;
   char* RegionArrayName = nullptr;
+  char* BoundaryRegionArrayName = nullptr;
 
 private:
   vtkMetricAlignedMesher(const vtkMetricAlignedMesher&) = delete;

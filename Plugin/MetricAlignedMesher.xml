@@ -102,6 +102,15 @@
           no such array. Default "RegionId".
         </Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="BoundaryRegionArrayName" label="Boundary Region Array Name"
+        command="SetBoundaryRegionArrayName" number_of_elements="1"
+        default_values="BoundaryRegion" panel_visibility="advanced">
+        <Documentation>
+          Integer cell array on the input's triangles or quads holding boundary-region ids; they
+          are carried to the output boundary (output 1, "BoundaryRegion"). Without it, the
+          regions are the ridge-bounded surface patches. Default "BoundaryRegion".
+        </Documentation>
+      </StringVectorProperty>
       <OutputPort name="Mesh" index="0"/>
       <OutputPort name="Boundary" index="1"/>
     </SourceProxy>
