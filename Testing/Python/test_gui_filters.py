@@ -35,6 +35,10 @@ cells = [l for l in lines if l.startswith("cells ")]
 if not cells or int(cells[0].split()[1]) != 6 * 4 ** 3:
     print("FAILED: unexpected cell count in the GUI pipeline: %s" % cells)
     sys.exit(1)
+mesher_cells = [l for l in lines if l.startswith("mesher_cells ")]
+if not mesher_cells or int(mesher_cells[0].split()[1]) <= 0:
+    print("FAILED: the Metric Aligned Mesher produced no cells in the GUI: %s" % mesher_cells)
+    sys.exit(1)
 qmin, qmax = [float(x) for x in [l for l in lines if l.startswith("quality_range")][0].split()[1:]]
 if not (0.0 < qmin <= qmax <= 1.0):
     print("FAILED: quality range %g..%g outside (0, 1]" % (qmin, qmax))

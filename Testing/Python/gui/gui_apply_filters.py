@@ -12,7 +12,7 @@ try:
     import paraview.simple as simple
 
     pxm = servermanager.ProxyManager()
-    for name in ["AnalyticMetric", "MetricMeshQuality"] + os.environ.get(
+    for name in ["AnalyticMetric", "MetricMeshQuality", "MetricAlignedMesher"] + os.environ.get(
             "METRICALIGN_GUI_EXTRA_FILTERS", "").split():
         proxy = pxm.GetPrototypeProxy("filters", name)
         lines.append("filter %s %s" % (name, "registered" if proxy else "missing"))
@@ -28,6 +28,9 @@ try:
     lines.append("cells %d" % info.GetNumberOfCells())
     array = quality.CellData["MetricQuality"]
     lines.append("quality_range %g %g" % array.GetRange())
+    mesher = simple.MetricAlignedMesher(Input=metric, Placement="Standard", MaximumIterations=2)
+    mesher.UpdatePipeline()
+    lines.append("mesher_cells %d" % mesher.GetDataInformation().GetNumberOfCells())
     view = GetActiveViewOrCreate("RenderView")
     display = Show(quality, view)
     ColorBy(display, ("CELLS", "AlignmentAngleMean"))
