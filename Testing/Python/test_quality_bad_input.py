@@ -121,6 +121,19 @@ out = run(g, expect_warning="inverted")
 q = T.cell_values(out, "MetricQuality")
 T.check(q[0] <= 0 and q[1] <= 0, "inverted/degenerate cells must have quality <= 0, got %s %s" % (q[0], q[1]))
 
+# Non-tetrahedral 3D cells are skipped with a warning; their measures are NaN.
+g = lattice()
+base = g.GetNumberOfPoints()
+for p in [(0, 0, 2), (1, 0, 2), (1, 1, 2), (0, 1, 2), (0, 0, 3), (1, 0, 3), (1, 1, 3), (0, 1, 3)]:
+    g.GetPoints().InsertNextPoint(p)
+    g.GetPointData().GetArray("Metric").InsertNextTuple([1, 1, 1, 0, 0, 0])
+from vtkmodules.vtkCommonDataModel import VTK_HEXAHEDRON  # noqa: E402
+hex_id = g.InsertNextCell(VTK_HEXAHEDRON, 8, list(range(base, base + 8)))
+out = run(g, expect_warning="non-tetrahedral cells skipped")
+q = T.cell_values(out, "MetricQuality")
+T.check(math.isnan(q[hex_id]), "a skipped hexahedron must have NaN quality, got %s" % q[hex_id])
+T.check(all(not math.isnan(v) for v in q[:hex_id]), "tetrahedra must still be measured")
+
 # A 1e10 range of sizes is valid input.
 g = lattice()
 arr = g.GetPointData().GetArray("Metric")
