@@ -1,0 +1,242 @@
+"""Metric Aligned Mesher, what the user sees: determinism, the Boundary port and its region ids,
+regions and their interface, abort, progress, inline quality, the predicted-size refusal."""
+import re
+import time
+
+import numpy as np
+from paraview import simple
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import mesher_checks as C
+import metricalign_testing as T
+
+T.load_plugin()
+failures = []
+
+
+def note(what, bad):
+    print("%-45s %s" % (what, "OK" if not bad else "FAILED"))
+    failures.extend(bad)
+
+
+box = simple.XMLUnstructuredGridReader(FileName=C.data_file("box_4.vtu"))
+metric = simple.AnalyticMetric(Input=box, MetricKind="Cube Linear", H0=0.05, H=0.2)
+metric.UpdatePipeline()
+reference = C.Reference(metric.GetClientSideObject().GetOutputDataObject(0), 1.0)
+
+# 1. Determinism: two runs give bit-identical points and connectivity (each placement).
+first = None
+for placement in ["Standard", "Orthogonal"]:
+    a = C.run_mesher(metric, Placement=placement)
+    b = C.run_mesher(metric, Placement=placement)
+    bad = [] if not a.errors else ["determinism: error %s" % a.errors]
+    if not bad:
+        pa, pb = C.points_of(a.mesh), C.points_of(b.mesh)
+        ta, tb = C.tets_of(a.mesh)[0], C.tets_of(b.mesh)[0]
+        if pa.shape != pb.shape or not np.array_equal(pa, pb):
+            bad.append("%s: two runs give different points (%d vs %d)" % (placement, len(pa), len(pb)))
+        if ta is None or tb is None or ta.shape != tb.shape or not np.array_equal(ta, tb):
+            bad.append("%s: two runs give different connectivity" % placement)
+        ma = vtk_to_numpy(a.mesh.GetPointData().GetArray("Metric"))
+        mb = vtk_to_numpy(b.mesh.GetPointData().GetArray("Metric"))
+        if ma.shape != mb.shape or not np.array_equal(ma, mb):
+            bad.append("%s: two runs give different point metrics" % placement)
+    note("determinism, %s" % placement, bad)
+    first = first or a
+
+# 2. Progress: increasing values ending at 1, reported by named stage.
+values = [v for v, _ in first.progress]
+stages = {s for _, s in first.progress}
+bad = []
+if len(set(values)) < 4:
+    bad.append("progress: only %d distinct values %s" % (len(set(values)), sorted(set(values))))
+if any(b < a for a, b in zip(values, values[1:])):
+    bad.append("progress decreases: %s" % values)
+if not values or values[-1] != 1.0 or min(values) < 0.0:
+    bad.append("progress must end at 1 and stay in [0,1]: %s" % values)
+for stage in ["surface", "placement", "optimisation"]:
+    if not any(stage in s for s in stages):
+        bad.append("progress text never names stage '%s' (got %s)" % (stage, sorted(stages)))
+note("progress by stage", bad)
+
+# 3. The Boundary port: the output's boundary triangles with BoundaryRegion; on a box each
+# face is covered by one id, and the 6 faces (ridge-bounded patches) get distinct ids.
+bad = []
+mesh, surf = first.mesh, first.boundary
+tris = C.tets_of(mesh)[0]
+faces, _ = C.boundary_faces(tris)
+P = C.points_of(mesh)
+expected = {frozenset(tuple(P[v]) for v in f) for f in faces.tolist()}
+polys = surf.GetPolys()
+Q = C.points_of(surf)
+offsets = vtk_to_numpy(polys.GetOffsetsArray()) if surf.GetNumberOfPolys() else np.zeros(1)
+if surf.GetNumberOfCells() == 0 or surf.GetNumberOfPolys() != surf.GetNumberOfCells() or \
+        np.any(np.diff(offsets) != 3):
+    bad.append("Boundary port: expected only triangles, got %d cells (%d polys)" % (
+        surf.GetNumberOfCells(), surf.GetNumberOfPolys()))
+else:
+    triangles = vtk_to_numpy(polys.GetConnectivityArray()).reshape(-1, 3)
+    got = {frozenset(tuple(Q[v]) for v in t) for t in triangles.tolist()}
+    if got != expected:
+        bad.append("Boundary port: %d triangles, the mesh has %d boundary faces (%d missing, %d extra)"
+                   % (len(got), len(expected), len(expected - got), len(got - expected)))
+    ids = surf.GetCellData().GetArray("BoundaryRegion")
+    if ids is None or ids.GetNumberOfTuples() != len(triangles):
+        bad.append("Boundary port: BoundaryRegion cell array missing or of the wrong size")
+    else:
+        ids = vtk_to_numpy(ids)
+        centres = Q[triangles].mean(axis=1)
+        face_ids = {}
+        for axis in range(3):
+            for side in [0.0, 1.0]:
+                on = np.all(np.abs(Q[triangles][:, :, axis] - side) < 1e-12, axis=1)
+                face_ids[(axis, side)] = sorted(set(ids[on].tolist()))
+        mixed = {k: v for k, v in face_ids.items() if len(v) != 1}
+        if mixed:
+            bad.append("Boundary port: box faces covered by several/no ids %s" % mixed)
+        elif len({v[0] for v in face_ids.values()}) != 6:
+            bad.append("Boundary port: the 6 box faces (bounded by ridges) share ids %s" % face_ids)
+note("Boundary port and BoundaryRegion", bad)
+
+# 4. Two regions (stacked boxes, RegionId 1 below z = 0.5, 2 above): ids survive, the
+# interface is kept (no tet crosses it, each region keeps its volume, the plane is covered).
+stack = C.cube_union([(0, 0, 0), (0, 0, 1)], resolution=2, cell=(1.0, 1.0, 0.5),
+                     metric=C.uniform_metric(0.2), region=lambda i, j, k: 1 + k)
+for placement in ["Standard", "Orthogonal"]:
+    run = C.run_mesher(T.producer(stack), Placement=placement)
+    bad = ["regions: error %s" % run.errors] if run.errors else []
+    if not bad:
+        bad = C.validate(run.mesh, C.Reference(stack, 1.0), "regions " + placement)
+        region = run.mesh.GetCellData().GetArray("RegionId")
+        if region is None or region.GetNumberOfTuples() != run.mesh.GetNumberOfCells():
+            bad.append("regions: RegionId cell array missing on the output")
+        elif C.tets_of(run.mesh)[0] is not None:
+            r = vtk_to_numpy(region)
+            tets = C.tets_of(run.mesh)[0]
+            Pm = C.points_of(run.mesh)
+            z = Pm[tets][:, :, 2]
+            tol = 1e-12
+            crossing = (z.min(axis=1) < 0.5 - tol) & (z.max(axis=1) > 0.5 + tol)
+            if np.any(crossing):
+                bad.append("regions: %d tets cross the interface z=0.5" % int(np.sum(crossing)))
+            if sorted(set(r.tolist())) != [1, 2]:
+                bad.append("regions: ids %s, expected [1, 2]" % sorted(set(r.tolist())))
+            vol = C.signed_volumes(Pm, tets)
+            below = z.max(axis=1) <= 0.5 + tol
+            if np.any((r == 1) != below):
+                bad.append("regions: %d tets carry the id of the other side" % int(np.sum((r == 1) != below)))
+            for rid in [1, 2]:
+                v = float(vol[r == rid].sum())
+                if abs(v - 0.5) > 1e-9:
+                    bad.append("regions: region %d has volume %.15g, expected 0.5" % (rid, v))
+            keys, _, owner, fc = C.face_table(tets)
+            on = np.all(np.abs(Pm[fc][:, :, 2] - 0.5) <= tol, axis=1)
+            a, b, c = (Pm[fc[on][:, k]] for k in range(3))
+            area = 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum() / 2.0  # each twice
+            if abs(area - 1.0) > 1e-9:
+                bad.append("regions: interface faces cover %.12g of the z=0.5 plane, expected 1" % area)
+    note("regions and interface, %s" % placement, bad)
+
+
+# 5. Abort: an observer aborts at the first progress event inside the engine (value > 0);
+# the filter returns promptly, leaves an empty output, and the next run works.
+def abort_case(source, what, then_rerun, when=lambda value, stage: value > 0.0):
+    source.UpdatePipeline()
+    mesher = simple.MetricAlignedMesher(Input=source, Placement="Standard")
+    algorithm = mesher.GetClientSideObject()
+    state = {"at": None, "errors": []}
+
+    def on_progress(obj, event):
+        if state["at"] is None and when(obj.GetProgress(), obj.GetProgressText() or ""):
+            state["at"] = time.perf_counter()
+            obj.SetAbortExecute(1)
+
+    tag = algorithm.AddObserver("ProgressEvent", on_progress)
+    algorithm.AddObserver("ErrorEvent", lambda o, e: state["errors"].append(e))
+    start = time.perf_counter()
+    mesher.UpdatePipeline()
+    end = time.perf_counter()
+    bad = ["%s: error %s" % (what, state["errors"])] if state["errors"] else []
+    if state["at"] is None:
+        bad.append("%s: no progress event > 0 before the end" % what)
+    else:
+        delay = end - state["at"]
+        print("  %s: abort requested after %.2fs, returned %.2fs later" % (what, state["at"] - start, delay))
+        if delay > 3.0:
+            bad.append("%s: abort honoured only after %.2fs" % (what, delay))
+    out = algorithm.GetOutputDataObject(0)
+    if out.GetNumberOfCells() != 0 or algorithm.GetOutputDataObject(1).GetNumberOfCells() != 0:
+        bad.append("%s: an aborted run must leave empty outputs, got %d tets" % (what, out.GetNumberOfCells()))
+    if then_rerun:
+        # VTK leaves AbortExecute set: the caller who set it clears it, then re-runs.
+        algorithm.RemoveObserver(tag)
+        algorithm.SetAbortExecute(0)
+        algorithm.Modified()
+        mesher.SMProxy.MarkModified(mesher.SMProxy)
+        mesher.UpdatePipeline()
+        again = algorithm.GetOutputDataObject(0)
+        if again.GetNumberOfCells() == 0:
+            bad.append("%s: the run after an abort gives an empty output" % what)
+        else:
+            bad += C.validate(again, reference, what + " (run after the abort)")
+    simple.Delete(mesher)
+    return bad
+
+
+note("abort, small case then rerun", abort_case(metric, "abort box_4", True))
+big = simple.AnalyticMetric(Input=simple.XMLUnstructuredGridReader(FileName=C.data_file("box_10.vtu")),
+                            MetricKind="Cube Linear", H0=0.005, H=0.1)
+note("abort, box_10 cube-linear 0.005", abort_case(
+    big, "abort box_10 in optimisation", False, lambda value, stage: "optimi" in stage))
+
+# 6. Compute Quality adds the Metric Mesh Quality cell arrays, equal to the quality filter's.
+QUALITY_ARRAYS = ["MetricQuality", "MetricEdgeLengthMin", "MetricEdgeLengthMax", "MetricVolume",
+                  "AlignmentAngleMean", "AlignmentAngleMax", "OrthogonalityDeviation",
+                  "AlignedEdgeCount"]
+run = C.run_mesher(metric, Placement="Standard", ComputeQuality=1)
+bad = ["ComputeQuality: error %s" % run.errors] if run.errors else []
+if not bad:
+    missing = [n for n in QUALITY_ARRAYS if run.mesh.GetCellData().GetArray(n) is None]
+    if missing:
+        bad.append("ComputeQuality=1: cell arrays %s missing (has %s)" % (missing, [
+            run.mesh.GetCellData().GetArrayName(i) for i in range(run.mesh.GetCellData().GetNumberOfArrays())]))
+    else:
+        measured = simple.MetricMeshQuality(Input=T.producer(first.mesh))
+        measured.UpdatePipeline()
+        ref_q = vtk_to_numpy(measured.GetClientSideObject().GetOutputDataObject(0)
+                             .GetCellData().GetArray("MetricQuality"))
+        got_q = vtk_to_numpy(run.mesh.GetCellData().GetArray("MetricQuality"))
+        if got_q.shape != ref_q.shape or not np.allclose(got_q, ref_q, rtol=1e-9, atol=1e-12):
+            bad.append("ComputeQuality: MetricQuality differs from the Metric Mesh Quality filter's")
+    without = first.mesh.GetCellData().GetArray("MetricQuality")
+    if without is not None:
+        bad.append("ComputeQuality=0 must not add MetricQuality")
+note("ComputeQuality arrays", bad)
+
+# 7. Predicted size: uniform h = 1e-3 on the unit box asks for ~8.49e9 tets -> refused, with
+# the predicted count in the message and the way out (Allow Large Output). Not run with it.
+huge = simple.AnalyticMetric(Input=box, MetricKind="Uniform", H=0.001)
+run = C.run_mesher(huge)
+bad = []
+if not run.errors:
+    bad.append("h = 1e-3 on the unit box must be refused (%.1fs, %d tets)" % (
+        run.seconds, run.mesh.GetNumberOfCells()))
+else:
+    text = " ".join(run.errors)
+    plain = re.sub(r"(?<=\d)[,'](?=\d{3})", "", text)
+    numbers = [float(x) for x in re.findall(r"\d+(?:\.\d+)?(?:[eE][+-]?\d+)?", plain)]
+    if not any(7.5e9 <= x <= 9.5e9 for x in numbers):
+        bad.append("refusal must state the predicted count (~8.49e9): %r" % text)
+    if "allow" not in text.lower():
+        bad.append("refusal should name the Allow Large Output property: %r" % text)
+    if run.mesh.GetNumberOfCells() != 0 or run.seconds > 5.0:
+        bad.append("refusal must be immediate and leave an empty output (%.1fs)" % run.seconds)
+# The predicted count of an accepted run is the documented 8.49 x integral of sqrt(det M).
+small = C.run_mesher(simple.AnalyticMetric(Input=box, MetricKind="Uniform", H=0.2))
+s = C.summary(small.mesh) if not small.errors else None
+if not s or abs(s.get("predicted_tets", 0) - 8.49 * 125.0) > 0.01 * 8.49 * 125.0:
+    bad.append("uniform h=0.2: predicted_tets %s, expected 8.49 x 125 = 1061" % (s or {}).get("predicted_tets"))
+note("predicted-size refusal", bad)
+
+C.report(failures, T.fail)
+print("test_mesher_user: OK")
