@@ -47,6 +47,12 @@ public:
     return static_cast<std::size_t>(v) < inputVertexCount && mesh.kind[v] == VertexKind::Interior;
   }
 
+  /// Vertex weights (metric units squared) of the weighted (power) Delaunay cavity test; the
+  /// orthogonal placement gives alternate lattice points a small weight so that each lattice
+  /// cell splits into four right-corner tets and one regular tet. Missing entries are 0.
+  std::vector<double> weight;
+  double weightOf(int v) const { return static_cast<std::size_t>(v) < weight.size() ? weight[v] : 0.0; }
+
   Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
 
   /// Throws AbortedError when the observer asks to stop (checked every 64 calls).

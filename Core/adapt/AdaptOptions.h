@@ -39,6 +39,9 @@ struct AdaptOptions
   /// Lattice spacing of orthogonal placement, in metric units (0.8 puts the axis edge,
   /// face and body diagonals of a Kuhn-split lattice all in [1/sqrt2, sqrt2]).
   double orthogonalSpacing = 0.8;
+  /// Weight (fraction of spacing^2) of alternate lattice points in the power cavity test of
+  /// orthogonal placement: > 0 splits lattice cells into 4 right-corner tets + 1 regular tet.
+  double orthogonalWeight = 0.1;
   /// Hard cap on vertices created, relative to the predicted count (no runaway).
   double vertexCapFactor = 8.0;
 };

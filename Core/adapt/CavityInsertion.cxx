@@ -46,10 +46,12 @@ int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start)
 
 namespace
 {
-bool inMetricSphere(const MutableTetMesh& mesh, int t, const Vec3& p, const Mat3& M)
+bool inMetricSphere(const AdaptContext& ctx, int t, const Vec3& p, double wp, const Mat3& M)
 {
+  const MutableTetMesh& mesh = ctx.mesh;
   const auto& v = mesh.tets[t];
   const Vec3& x0 = mesh.points[v[0]];
+  const double w0 = ctx.weightOf(v[0]);
   Mat3 A;
   Vec3 rhs;
   for (int k = 1; k < 4; ++k)
@@ -57,7 +59,7 @@ bool inMetricSphere(const MutableTetMesh& mesh, int t, const Vec3& p, const Mat3
     const Vec3 u = mesh.points[v[k]] - x0;
     const Vec3 Mu = M * u;
     A.row(k - 1) = 2.0 * Mu.transpose();
-    rhs[k - 1] = u.dot(Mu);
+    rhs[k - 1] = u.dot(Mu) - (ctx.weightOf(v[k]) - w0);
   }
   const double det = A.determinant();
   if (!(std::abs(det) > 0.0))
@@ -66,12 +68,12 @@ bool inMetricSphere(const MutableTetMesh& mesh, int t, const Vec3& p, const Mat3
   }
   const Vec3 c = A.inverse() * rhs; // c - x0
   const Vec3 d = (p - x0) - c;
-  return d.dot(M * d) < c.dot(M * c);
+  return d.dot(M * d) - wp < c.dot(M * c) - w0;
 }
 } // namespace
 
-InsertStatus insertPoint(
-  AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex, std::vector<int>* newTets)
+InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
+  std::vector<int>* newTets, double weight)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const int t0 = locatePoint(mesh, p, start);
@@ -105,7 +107,7 @@ InsertStatus insertPoint(
         continue;
       }
       mesh.tetStamp[n] = s;
-      if (inMetricSphere(mesh, n, p, M))
+      if (inMetricSphere(ctx, n, p, weight, M))
       {
         cavity.push_back(n);
       }
@@ -236,6 +238,11 @@ InsertStatus insertPoint(
     }
   }
   const int pv = mesh.addVertex(p, m, VertexKind::Interior);
+  if (weight != 0.0)
+  {
+    ctx.weight.resize(mesh.points.size(), 0.0);
+    ctx.weight[pv] = weight;
+  }
   for (NewTet& nt : added)
   {
     for (int& v : nt.v)
@@ -248,6 +255,10 @@ InsertStatus insertPoint(
   }
   if (!mesh.replace(cavity, added))
   {
+    if (static_cast<std::size_t>(pv) < ctx.weight.size())
+    {
+      ctx.weight.resize(pv);
+    }
     mesh.popVertex();
     return InsertStatus::Failed;
   }

@@ -9,6 +9,9 @@
 /// and p is inside when (p - c)^T M (p - c) < (x0 - c)^T M (x0 - c). The cavity is then shrunk
 /// until it is star-shaped from p (every new tet certainly positive) and keeps every vertex.
 /// A point within `minDistance` (metric) of a cavity vertex is refused.
+/// With vertex weights w (AdaptContext::weight) the test is the power (regular triangulation)
+/// version: the orthocentre c solves 2 (x_k - x0)^T M c' = |x_k - x0|_M^2 - (w_k - w0),
+/// c' = c - x0, and p (weight w_p) conflicts when |p - x0 - c'|_M^2 - w_p < |c'|_M^2 - w0.
 #pragma once
 
 #include "adapt/AdaptContext.h"
@@ -30,6 +33,6 @@ int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start);
 
 /// Inserts interior point p; `start` is a tet near p. On success *newVertex is its id.
 InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
-  std::vector<int>* newTets = nullptr);
+  std::vector<int>* newTets = nullptr, double weight = 0.0);
 
 } // namespace metricalign

@@ -3,6 +3,7 @@
 #include "adapt/CavityInsertion.h"
 #include "adapt/PointPlacement.h"
 
+#include <algorithm>
 #include <deque>
 
 namespace metricalign
@@ -157,31 +158,97 @@ std::size_t placeOrthogonal(AdaptContext& ctx)
   }
   const double s = ctx.options.orthogonalSpacing;
   const double minDist = ctx.options.minPointDistance * s;
-  std::size_t inserted = 0;
-  while (!front.empty() && mesh.points.size() < ctx.maxVertices)
+  // Lattice parity: points an even number of steps from their seed are "heavy".
+  const double heavy = ctx.options.orthogonalWeight * s * s;
+  std::vector<signed char> parity(mesh.points.size(), -1);
+  for (int v : front)
   {
-    const int v = front.front();
-    front.pop_front();
-    if (mesh.vertexTet[v] < 0)
+    parity.resize(mesh.points.size(), -1);
+    parity[v] = 0;
+    ctx.weight.resize(mesh.points.size(), 0.0);
+    ctx.weight[v] = heavy;
+  }
+  std::size_t inserted = 0;
+  auto flood = [&]() {
+    while (!front.empty() && mesh.points.size() < ctx.maxVertices)
     {
-      continue;
-    }
-    const std::array<Vec3, 6> cand = orthogonalPlacement(mesh.points[v], mesh.metrics[v], s);
-    for (const Vec3& p : cand)
-    {
-      ctx.poll();
+      const int v = front.front();
+      front.pop_front();
       if (mesh.vertexTet[v] < 0)
       {
-        break;
+        continue;
       }
+      const std::array<Vec3, 6> cand = orthogonalPlacement(mesh.points[v], mesh.metrics[v], s);
+      for (const Vec3& p : cand)
+      {
+        ctx.poll();
+        if (mesh.vertexTet[v] < 0)
+        {
+          break;
+        }
+        int pv = -1;
+        const int par = parity[v] == 0 ? 1 : 0;
+        const InsertStatus st = insertPoint(ctx, p, mesh.vertexTet[v], minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
+        count(ctx, st);
+        if (st == InsertStatus::Inserted)
+        {
+          ++inserted;
+          parity.resize(mesh.points.size(), -1);
+          parity[pv] = static_cast<signed char>(par);
+          front.push_back(pv);
+        }
+      }
+    }
+  };
+  flood();
+  // Re-seed where the lattice did not reach (a flood can die against the boundary or be
+  // cut off by a narrow passage): the centroid of a tet with an edge longer than 2, if it is
+  // clear of every point by a metric unit, starts a new flood. Tets are scanned in index order (deterministic).
+  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
+  {
+    std::size_t seeded = 0;
+    const int nt = static_cast<int>(mesh.tets.size());
+    for (int t = 0; t < nt; ++t)
+    {
+      ctx.poll();
+      if (!mesh.alive(t))
+      {
+        continue;
+      }
+      const auto& v = mesh.tets[t];
+      double longest = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
+        }
+      }
+      if (longest <= 2.0)
+      {
+        continue;
+      }
+      Vec3 g = Vec3::Zero();
+      for (int w : v)
+      {
+        g += 0.25 * mesh.points[w];
+      }
+      // Only into clear space (a unit away from every point), so that a new lattice does
+      // not crowd the edge of an existing one.
       int pv = -1;
-      const InsertStatus st = insertPoint(ctx, p, mesh.vertexTet[v], minDist, &pv);
-      count(ctx, st);
-      if (st == InsertStatus::Inserted)
+      if (insertPoint(ctx, g, t, 1.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
       {
         ++inserted;
+        ++seeded;
+        parity.resize(mesh.points.size(), -1);
+        parity[pv] = 0;
         front.push_back(pv);
+        flood();
       }
+    }
+    if (seeded == 0)
+    {
+      break;
     }
   }
   return inserted;
