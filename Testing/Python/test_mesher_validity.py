@@ -38,6 +38,39 @@ def record(what, run, reference, expect_no_warning_about=None, **validate_option
     return bad
 
 
+def corrupted(mesh, how):
+    """A copy of a valid output with one defect, to prove the checks can fail."""
+    from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid as Grid
+    copy = Grid()
+    copy.DeepCopy(mesh)
+    P = C.points_of(copy)
+    tets = C.tets_of(copy)[0].copy()
+    faces, _ = C.boundary_faces(tets)
+    corner = int(np.argmin(np.linalg.norm(P, axis=1)))  # the (0,0,0) corner
+    inner = int(np.setdiff1d(np.arange(len(P)), np.unique(faces))[0])
+    if how == "flip":
+        tets[0, [1, 2]] = tets[0, [2, 1]]
+    elif how == "drop":
+        tets = tets[1:]
+    elif how == "corner":
+        P[corner] += 1e-6
+    elif how == "inside":
+        v = np.unique(faces)[5]
+        P[v] = 0.5 + 0.999 * (P[v] - 0.5)  # a boundary point pulled inside
+    elif how == "duplicate":
+        P = np.vstack([P, P[inner]])
+        tets[tets == inner] = len(P) - 1
+        tets[0][tets[0] == len(P) - 1] = inner
+    copy.GetPoints().SetData(numpy_to_vtk(P, deep=1))
+    from vtkmodules.vtkCommonDataModel import vtkCellArray
+    from vtkmodules.util.numpy_support import numpy_to_vtkIdTypeArray
+    cells = vtkCellArray()
+    offsets = numpy_to_vtkIdTypeArray(np.arange(0, 4 * len(tets) + 1, 4, dtype=np.int64), deep=1)
+    cells.SetData(offsets, numpy_to_vtkIdTypeArray(tets.reshape(-1).astype(np.int64), deep=1))
+    copy.SetCells(10, cells)
+    return copy
+
+
 # 1. Every placement on the three analytic metrics (coarse h0) on the bundled 4^3 box.
 box = simple.XMLUnstructuredGridReader(FileName=C.data_file("box_4.vtu"))
 for kind, h0, h in [("Uniform", 0.2, 0.2), ("Cube Linear", 0.05, 0.2), ("Polar 1", 0.05, 0.2)]:
@@ -50,6 +83,15 @@ for kind, h0, h in [("Uniform", 0.2, 0.2), ("Cube Linear", 0.05, 0.2), ("Polar 1
     for placement in ["Standard", "Aligned", "Orthogonal"]:
         run = C.run_mesher(metric, Placement=placement)
         record("%s h0=%g %s" % (kind, h0, placement), run, reference)
+        if kind == "Uniform" and placement == "Standard" and not run.errors:
+            # The checks themselves must catch each kind of defect.
+            for how, word in [("flip", "volume <= 0"), ("drop", "total volume"),
+                              ("corner", "corner"), ("inside", "off the input surface"),
+                              ("duplicate", "duplicate")]:
+                found = C.validate(corrupted(run.mesh, how), reference, how, check_metric=False,
+                                   check_summary=False)
+                T.check(any(word in f for f in found),
+                        "self-test: the checks miss a '%s' defect (got %s)" % (how, found))
         if placement == "Orthogonal" and kind == "Cube Linear":
             s = C.summary(run.mesh)
             if s and (s.get("corners") != 8):
