@@ -1,6 +1,5 @@
 #include "io/GammaKeywords.h"
 
-#include <array>
 #include <cctype>
 
 namespace metricalign
@@ -10,7 +9,7 @@ namespace gammaio
 namespace
 {
 // Index = keyword code, as in the GMF specification. Empty names are reserved codes.
-constexpr std::array<const char*, 104> kNames{ { "", "MeshVersionFormatted", "", "Dimension",
+constexpr const char* kNames[] = { "", "MeshVersionFormatted", "", "Dimension",
   "Vertices", "Edges", "Triangles", "Quadrilaterals", "Tetrahedra", "Prisms", "Hexahedra", "", "",
   "Corners", "Ridges", "RequiredVertices", "RequiredEdges", "RequiredTriangles",
   "RequiredQuadrilaterals", "TangentAtEdgeVertices", "NormalAtVertices",
@@ -31,7 +30,8 @@ constexpr std::array<const char*, 104> kNames{ { "", "MeshVersionFormatted", "",
   "Comments", "PeriodicVertices", "PeriodicEdges", "PeriodicTriangles", "PeriodicQuadrilaterals",
   "PrismsP2", "PyramidsP2", "QuadrilateralsQ3", "QuadrilateralsQ4", "TrianglesP3", "TrianglesP4",
   "EdgesP3", "EdgesP4", "IRefGroups", "DRefGroups", "TetrahedraP3", "TetrahedraP4", "HexahedraQ3",
-  "HexahedraQ4", "PyramidsP3", "PyramidsP4", "PrismsP3" } };
+  "HexahedraQ4", "PyramidsP3", "PyramidsP4", "PrismsP3" };
+constexpr std::size_t kNameCount = sizeof(kNames) / sizeof(kNames[0]);
 
 bool equalNoCase(std::string_view a, const char* b)
 {
@@ -50,7 +50,7 @@ bool equalNoCase(std::string_view a, const char* b)
 
 std::string keywordName(int code)
 {
-  if (code >= 0 && static_cast<std::size_t>(code) < kNames.size() && kNames[code][0] != '\0')
+  if (code >= 0 && static_cast<std::size_t>(code) < kNameCount && kNames[code][0] != '\0')
   {
     return kNames[static_cast<std::size_t>(code)];
   }
@@ -59,7 +59,7 @@ std::string keywordName(int code)
 
 int keywordCode(std::string_view word)
 {
-  for (std::size_t code = 1; code < kNames.size(); ++code)
+  for (std::size_t code = 1; code < kNameCount; ++code)
   {
     if (kNames[code][0] != '\0' && equalNoCase(word, kNames[code]))
     {
