@@ -9,6 +9,7 @@ gtest_discover_tests(MetricAlignCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 if (METRICALIGN_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()
+add_subdirectory(Fuzz)
 
 if (METRICALIGN_BUILD_PLUGIN)
   add_subdirectory(Filters)
