@@ -1,5 +1,6 @@
 #include "MetricAlignVTKConversion.h"
 
+#include "MetricAlignArrayNames.h"
 #include "quality/SizeTensor.h"
 
 #include "vtkAlgorithm.h"
@@ -7,6 +8,9 @@
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDataObject.h"
+#include "vtkDataSet.h"
+#include "vtkPointData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -19,6 +23,38 @@
 
 namespace metricalign
 {
+
+vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
+  const char* selectedName, std::string& message)
+{
+  const bool named = selectedName && *selectedName;
+  if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    message = std::string("the metric array '") + (selected->GetName() ? selected->GetName() : "") +
+      "' is cell data; the metric must be point data (apply Cell Data to Point Data first)";
+    return nullptr;
+  }
+  if (selected)
+  {
+    return selected;
+  }
+  if (named)
+  {
+    message = std::string("no point array named '") + selectedName + "' (the metric)";
+    return nullptr;
+  }
+  vtkDataArray* fallback = input->GetPointData()->GetTensors();
+  if (!fallback)
+  {
+    fallback = input->GetPointData()->GetArray(names::Metric);
+  }
+  if (!fallback)
+  {
+    message = "no metric array: give the grid a point tensor array (6 or 9 components) or "
+              "select one in 'Metric'";
+  }
+  return fallback;
+}
 
 bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
   std::vector<Metric>& metrics, std::string& message)

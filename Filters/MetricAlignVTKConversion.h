@@ -15,12 +15,20 @@
 
 class vtkAlgorithm;
 class vtkDataArray;
+class vtkDataSet;
 class vtkDoubleArray;
 class vtkPoints;
 class vtkUnstructuredGrid;
 
 namespace metricalign
 {
+
+/// The metric point array: the selected one (`selected`, found with `association`), or, when no
+/// name was selected, the active point tensors and then a point array named "Metric" (ParaView
+/// proxies can hold an empty selection made before their input had data). Returns nullptr with
+/// a user-facing message when there is none or it is not point data.
+vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
+  const char* selectedName, std::string& message);
 
 /// Reads a 6- or 9-component point tensor array (float or double) into validated metrics.
 /// Returns false with a message naming the first offending point on bad input.

@@ -190,24 +190,21 @@ int vtkMetricAlignedMesher::RequestData(
   }
 
   int association = -1;
-  vtkDataArray* metricArray = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkInformation* selection = this->GetInputArrayInformation(0);
+  const char* selectedName =
+    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  std::string message;
+  vtkDataArray* metricArray =
+    resolveMetricArray(input, selected, association, selectedName, message);
   if (!metricArray)
   {
-    vtkErrorMacro("No metric array: give the grid a point tensor array (6 or 9 components) "
-                  "or select one in 'Metric'.");
-    return 0;
-  }
-  if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
-  {
-    vtkErrorMacro("The metric array '" << metricArray->GetName()
-                                       << "' is cell data; the metric must be point data "
-                                          "(apply Cell Data to Point Data first).");
+    vtkErrorMacro(<< message << ".");
     return 0;
   }
   MetricValidationOptions validation;
   validation.repair = this->RepairMetric ? MetricRepair::ClampEigenvalues : MetricRepair::Fail;
   std::vector<Metric> metrics;
-  std::string message;
   if (!toCoreMetrics(metricArray, validation, metrics, message))
   {
     vtkErrorMacro("Invalid metric: " << message);

@@ -27,7 +27,7 @@
         <Documentation>The background mesh: linear 3D cells with a metric point tensor array.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Metric" label="Metric" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="0">
+        number_of_elements="5" element_types="0 0 0 0 2">
         <ArrayListDomain name="array_list" attribute_type="Tensors" input_domain_name="input_array">
           <RequiredProperties>
             <Property name="Input" function="Input"/>

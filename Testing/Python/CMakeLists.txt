@@ -24,6 +24,22 @@ foreach (test_script IN LISTS metricalign_python_tests)
   else ()
     set(runner "")
   endif ()
+  if (test_name MATCHES "^test_pvbatch_")
+    # pvbatch under MPI, 2 ranks (ParaView is MPI-enabled).
+    find_program(METRICALIGN_PVBATCH pvbatch)
+    find_program(METRICALIGN_MPIRUN mpirun)
+    if (NOT METRICALIGN_PVBATCH OR NOT METRICALIGN_MPIRUN)
+      message(WARNING "pvbatch or mpirun not found: ${test_name} is not registered")
+      continue ()
+    endif ()
+    add_test(NAME "python.${test_name}"
+      COMMAND "${METRICALIGN_MPIRUN}" --allow-run-as-root --oversubscribe -np 2
+        "${METRICALIGN_PVBATCH}" "${test_script}"
+      WORKING_DIRECTORY "${work_dir}")
+    set_tests_properties("python.${test_name}" PROPERTIES
+      ENVIRONMENT "${python_env}" LABELS "python" TIMEOUT 300)
+    continue ()
+  endif ()
   if (test_name MATCHES "^test_gui_")
     # The real ParaView GUI: plugin auto-loaded through PV_PLUGIN_PATH, script run as a test.
     add_test(NAME "python.${test_name}"

@@ -18,7 +18,8 @@ env["METRICALIGN_GUI_MESH"] = os.path.join(env["METRICALIGN_SOURCE_DIR"], "Data"
 env.setdefault("METRICALIGN_GUI_EXTRA_FILTERS", "")
 try:
     run = subprocess.run([paraview, "--script=" + os.path.join(here, "gui", "gui_apply_filters.py")],
-                         env=env, timeout=300, capture_output=True, text=True)
+                         env=env, timeout=300, capture_output=True, text=True,
+                         errors="replace")
 except subprocess.TimeoutExpired:
     print("FAILED: paraview did not finish the script within 300 s")
     sys.exit(1)
