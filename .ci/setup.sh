@@ -13,7 +13,7 @@ packages=(
   libgl-dev libpng-dev libpython3-dev libtiff-dev libx11-dev libxt-dev zlib1g-dev
   libdouble-conversion-dev libutfcpp-dev python3-mpi4py
   libgtest-dev libgmock-dev libbenchmark-dev
-  xvfb xauth
+  python3-numpy xvfb xauth
 )
 
 missing=()
