@@ -118,6 +118,7 @@ class Reference:
         triangles.SetInputConnection(surface.GetOutputPort())
         triangles.Update()
         poly = triangles.GetOutput()
+        self.surface, self._locator = poly, None
         self.points = points_of(poly)
         polys = poly.GetPolys()
         conn = vtk_to_numpy(polys.GetConnectivityArray()).astype(np.int64)
@@ -162,13 +163,26 @@ class Reference:
     def distance_to_surface(self, X):
         """Distance of each point of X to the nearest input boundary triangle (exact for
         points whose projection falls inside a triangle, else to the triangle's edges)."""
-        P, T = self.points, self.triangles
-        A, B, C = P[T[:, 0]], P[T[:, 1]], P[T[:, 2]]
-        best = np.full(len(X), np.inf)
-        for start in range(0, len(X), 512):
-            x = X[start:start + 512][:, None, :]
-            d = _point_triangle_distance(x, A[None], B[None], C[None])
-            best[start:start + 512] = d.min(axis=1)
+        from vtkmodules.vtkCommonCore import reference as ref
+        from vtkmodules.vtkCommonDataModel import vtkCellLocator
+        if self._locator is None:
+            self._locator = vtkCellLocator()
+            self._locator.SetDataSet(self.surface)
+            self._locator.BuildLocator()
+        closest, cell, sub, d2 = [0.0, 0.0, 0.0], ref(0), ref(0), ref(0.0)
+        best = np.empty(len(X))
+        for i, x in enumerate(X.tolist()):
+            self._locator.FindClosestPoint(x, closest, cell, sub, d2)
+            best[i] = math.sqrt(max(float(d2), 0.0))
+        # Confirm the few points the locator puts off the surface by brute force.
+        far = np.where(best > self.tol)[0]
+        if len(far):
+            P, T = self.points, self.triangles
+            A, B, C = P[T[:, 0]], P[T[:, 1]], P[T[:, 2]]
+            for start in range(0, len(far), 256):
+                idx = far[start:start + 256]
+                d = _point_triangle_distance(X[idx][:, None, :], A[None], B[None], C[None])
+                best[idx] = d.min(axis=1)
         return best
 
 

@@ -158,17 +158,19 @@ jump = C.set_metric(C.read_box("box_4.vtu"), lambda X: np.where(
 case("metric jump 1e3 across one cell", jump, reference=BOX_REFERENCE)
 
 # --- awkward domains -----------------------------------------------------------------
-# Non-manifold boundary: two cubes sharing only the edge x = y = 1.
-pair = C.cube_union([(0, 0, 0), (1, 1, 0)], resolution=2, metric=C.uniform_metric(0.25))
-run = C.run_mesher(T.producer(pair))
-if run.errors:
-    text = " ".join(run.errors).lower()
-    ok = "manifold" in text or "edge" in text
-    print("%-42s error: %s" % ("non-manifold (cubes sharing an edge)", run.errors[0].strip().splitlines()[-1]))
-    if not ok or run.mesh.GetNumberOfCells():
-        failures.append("non-manifold: the error should name the non-manifold edge, output empty: %r" % run.errors)
-else:
-    case("non-manifold (cubes sharing an edge)", pair, reference=C.Reference(pair, 2.0))
+# Non-manifold boundary: two cubes sharing only the edge x = y = 1 (h = 0.2: the edge is split),
+# and two cubes sharing only the vertex (1,1,1).
+for label, cubes in [("non-manifold edge (2 cubes), h = 0.2", [(0, 0, 0), (1, 1, 0)]),
+                     ("non-manifold vertex (2 cubes), h = 0.2", [(0, 0, 0), (1, 1, 1)])]:
+    pair = C.cube_union(cubes, resolution=2, metric=C.uniform_metric(0.2))
+    run = C.run_mesher(T.producer(pair))
+    if run.errors:
+        text = " ".join(run.errors).lower()
+        print("%-42s error: %s" % (label, run.errors[0].strip().splitlines()[-1]))
+        if "manifold" not in text or run.mesh.GetNumberOfCells():
+            failures.append("%s: the error should say non-manifold, output empty: %r" % (label, run.errors))
+    else:
+        case(label, pair, reference=C.Reference(pair, 2.0))
 
 # Several disconnected components: two separate unit cubes; both meshed, each keeps volume 1.
 apart = C.cube_union([(0, 0, 0), (2, 0, 0)], resolution=2, metric=C.uniform_metric(0.25))
