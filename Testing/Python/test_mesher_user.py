@@ -98,6 +98,64 @@ else:
             bad.append("Boundary port: the 6 box faces (bounded by ridges) share ids %s" % face_ids)
 note("Boundary port and BoundaryRegion", bad)
 
+# 3b. Boundary-region ids given on the input's boundary triangles ("BoundaryRegion") survive:
+# each box face has its own id, and the bottom face two (x < 0.5: 10, x > 0.5: 11) whose
+# dividing line must be kept like a ridge.
+from vtkmodules.vtkCommonCore import vtkIntArray
+from vtkmodules.vtkCommonDataModel import VTK_TRIANGLE
+
+tagged = C.set_metric(C.read_box("box_4.vtu"), C.uniform_metric(0.2))
+Pin = C.points_of(tagged)
+in_faces, _ = C.boundary_faces(C.tets_of(tagged)[0])
+tags = vtkIntArray()
+tags.SetName("BoundaryRegion")
+for _ in range(tagged.GetNumberOfCells()):
+    tags.InsertNextValue(0)
+
+
+def tag_of(centre):
+    for axis in range(3):
+        for side, base in [(0.0, 1), (1.0, 4)]:
+            if abs(centre[axis] - side) < 1e-12:
+                if axis == 2 and side == 0.0:
+                    return 10 if centre[0] < 0.5 else 11
+                return base + axis
+    raise AssertionError("boundary face off the box")
+
+
+for f in in_faces.tolist():
+    tagged.InsertNextCell(VTK_TRIANGLE, 3, f)
+    tags.InsertNextValue(tag_of(Pin[f].mean(axis=0)))
+tagged.GetCellData().AddArray(tags)
+run = C.run_mesher(T.producer(tagged), Placement="Standard")
+bad = ["tagged input: error %s" % run.errors] if run.errors else []
+if not bad:
+    bad += C.validate(run.mesh, C.Reference(C.read_box("box_4.vtu"), 1.0), "tagged input")
+    surf = run.boundary
+    ids = surf.GetCellData().GetArray("BoundaryRegion")
+    if surf.GetNumberOfPolys() == 0 or ids is None:
+        bad.append("tagged input: Boundary port empty or without BoundaryRegion")
+    else:
+        Q = C.points_of(surf)
+        tri = vtk_to_numpy(surf.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+        ids = vtk_to_numpy(ids)
+        wrong, straddle = 0, 0
+        for t, i in zip(tri.tolist(), ids.tolist()):
+            X = Q[t]
+            try:
+                expected_tag = tag_of(X.mean(axis=0))
+            except AssertionError:
+                wrong += 1
+                continue
+            if expected_tag in (10, 11) and X[:, 0].min() < 0.5 - 1e-12 and X[:, 0].max() > 0.5 + 1e-12:
+                straddle += 1
+            elif i != expected_tag:
+                wrong += 1
+        if wrong or straddle:
+            bad.append("tagged input: %d of %d output boundary triangles carry the wrong id, %d straddle "
+                       "the line between ids 10 and 11" % (wrong, len(tri), straddle))
+note("BoundaryRegion ids from the input's triangles", bad)
+
 # 4. Two regions (stacked boxes, RegionId 1 below z = 0.5, 2 above): ids survive, the
 # interface is kept (no tet crosses it, each region keeps its volume, the plane is covered).
 stack = C.cube_union([(0, 0, 0), (0, 0, 1)], resolution=2, cell=(1.0, 1.0, 0.5),
