@@ -143,7 +143,8 @@ class Reference:
             if len(fs) != 2 or float(np.dot(n[fs[0]], n[fs[1]])) < cos_limit:
                 ridges.append(e)
         self.ridge_edges = np.array(ridges, dtype=np.int64).reshape(-1, 2)
-        # Corners: ridge vertices whose ridge edges are not exactly two collinear ones.
+        # Corners: ridge vertices with other than two ridge edges, or where the two turn by
+        # more than the feature angle.
         around = {}
         for a, b in self.ridge_edges.tolist():
             around.setdefault(a, []).append(b)
@@ -155,7 +156,7 @@ class Reference:
                 continue
             u = P[others[0]] - P[v]
             w = P[others[1]] - P[v]
-            if np.dot(u, w) / (np.linalg.norm(u) * np.linalg.norm(w)) > -1.0 + 1e-12:
+            if -np.dot(u, w) / (np.linalg.norm(u) * np.linalg.norm(w)) < cos_limit:
                 corners.append(v)
         self.corners = P[np.array(sorted(corners), dtype=np.int64)] if corners else np.zeros((0, 3))
         self.ridges = [(P[a], P[b]) for a, b in self.ridge_edges.tolist()]

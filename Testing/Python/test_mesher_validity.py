@@ -226,5 +226,51 @@ for angle in [10.0, 30.0]:
 if None not in ridge_counts.values() and not ridge_counts[10.0] > ridge_counts[30.0]:
     failures.append("FeatureAngle has no effect on the roof: ridge edges %s" % ridge_counts)
 
+# 7. Scale and position: the same case shrunk to 1e-4 and moved to x,y,z = 1e5.
+for scale, offset, placement in [(1e-4, 0.0, "Standard"), (1.0, 1e5, "Orthogonal")]:
+    g = C.read_box("box_4.vtu")
+    g.GetPoints().SetData(numpy_to_vtk(C.points_of(g) * scale + offset, deep=1))
+
+    def layer(X, s=scale, o=offset):
+        hz = (0.05 + 2 * (0.2 - 0.05) * np.abs((X[:, 2] - o) / s - 0.5)) * s
+        out = np.zeros((len(X), 6))
+        out[:, 0] = out[:, 1] = 1.0 / (0.2 * s) ** 2
+        out[:, 2] = 1.0 / hz ** 2
+        return out
+
+    C.set_metric(g, layer)
+    record("box x%g at +%g, cube-linear, %s" % (scale, offset, placement),
+           C.run_mesher(T.producer(g), Placement=placement), C.Reference(g, scale ** 3))
+
+# 8. A faceted cylinder (24 sides at 15 deg: smooth at the 30 deg default; its rims are ridge
+# loops without corners). Side points stay on the facets; the volume may lose the facets'
+# kinks (a chord across a smooth edge), so it is only checked to 0.5%.
+from vtkmodules.vtkCommonDataModel import vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkDelaunay3D
+
+sides = 24
+ring = [(0.5 + 0.5 * np.cos(2 * np.pi * i / sides), 0.5 + 0.5 * np.sin(2 * np.pi * i / sides))
+        for i in range(sides)] + [(0.5, 0.5)]
+cloud = vtkPolyData()
+cloud_points = vtkPoints()
+cloud_points.SetData(numpy_to_vtk(np.array([(x, y, k / 3.0) for k in range(4) for x, y in ring]), deep=1))
+cloud.SetPoints(cloud_points)
+hull = vtkDelaunay3D()
+hull.SetInputData(cloud)
+hull.Update()
+cylinder = vtkUnstructuredGrid()
+cylinder.DeepCopy(hull.GetOutput())
+C.set_metric(cylinder, C.uniform_metric(0.1))
+cylinder_volume = sides / 2.0 * 0.25 * np.sin(2 * np.pi / sides)
+reference = C.Reference(cylinder, cylinder_volume)
+T.check(len(reference.corners) == 0 and len(reference.ridges) == 2 * sides,
+        "cylinder reference: expected 0 corners, 48 rim segments")
+for placement in ["Standard", "Orthogonal"]:
+    run = C.run_mesher(T.producer(cylinder), Placement=placement)
+    if not record("faceted cylinder, %s" % placement, run, reference, check_volume=False) and not run.errors:
+        volume = float(C.signed_volumes(C.points_of(run.mesh), C.tets_of(run.mesh)[0]).sum())
+        if abs(volume - cylinder_volume) > 5e-3 * cylinder_volume:
+            failures.append("faceted cylinder %s: volume %.6f, the facets' %.6f" % (placement, volume, cylinder_volume))
+
 C.report(failures, T.fail)
 print("test_mesher_validity: OK")
