@@ -61,7 +61,12 @@ std::string AdaptStats::toJson() const
     << ",\"rejected_too_close\":" << rejectedTooClose << ",\"rejected_outside\":" << rejectedOutside
     << ",\"split\":" << split << ",\"collapsed\":" << collapsed << ",\"swapped\":" << swapped
     << ",\"smoothed\":" << smoothed << ",\"ridge_edges\":" << ridgeEdges << ",\"corners\":" << corners
-    << ",\"iterations\":" << iterations << ",\"predicted_tets\":" << predictedTets
+    << ",\"iterations\":" << iterations << ",\"changes_per_iteration\":[";
+  for (std::size_t i = 0; i < changesPerIteration.size(); ++i)
+  {
+    o << (i ? "," : "") << changesPerIteration[i];
+  }
+  o << "]"  << ",\"predicted_tets\":" << predictedTets
     << ",\"edges_in_band\":" << edgesInBand << ",\"quality_min\":" << minQuality
     << ",\"quality_mean\":" << meanQuality << ",\"edge_length_min\":" << minEdgeLength
     << ",\"edge_length_max\":" << maxEdgeLength << ",\"targets_not_met\":[";

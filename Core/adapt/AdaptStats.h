@@ -29,6 +29,8 @@ struct AdaptStats
   std::size_t ridgeEdges = 0;
   std::size_t corners = 0;
   int iterations = 0;
+  /// Topological changes (splits + collapses + swaps) in each optimisation cycle.
+  std::vector<std::size_t> changesPerIteration;
   double predictedTets = 0.0;
   double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2] (adapter's own count)
   double minQuality = 0.0;

@@ -111,12 +111,21 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   {
     return false;
   }
-  // New edges from b must not be too long.
+  // New edges from b must not be too long. A very short edge (< 0.3) is worse than any
+  // edge as long as a's longest one, so then that length is allowed too.
+  double limit = maxLength;
+  if (ctx.edgeLength(a, b) < 0.3)
+  {
+    for (int v : nbA)
+    {
+      limit = std::max(limit, ctx.edgeLength(a, v));
+    }
+  }
   for (int v : nbA)
   {
     if (v != b && !std::binary_search(shellVerts.begin(), shellVerts.end(), v))
     {
-      if (metricalign::edgeLength(mesh.metrics[b], mesh.metrics[v], mesh.points[v] - mesh.points[b]) > maxLength)
+      if (metricalign::edgeLength(mesh.metrics[b], mesh.metrics[v], mesh.points[v] - mesh.points[b]) > limit)
       {
         return false;
       }

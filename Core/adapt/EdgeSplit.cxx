@@ -19,7 +19,7 @@ double metricMidpointParameter(double la, double lb)
   return std::log(0.5 * (1.0 + r)) / std::log(r);
 }
 
-int splitEdge(AdaptContext& ctx, int a, int b, double minQuality)
+int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDistance)
 {
   MutableTetMesh& mesh = ctx.mesh;
   if (ctx.boundary.isNonManifoldEdge(a, b))
@@ -65,6 +65,19 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality)
     kind = VertexKind::Surface;
   }
   const Metric m = ctx.metricAt(p);
+  if (minDistance > 0.0)
+  {
+    for (int s : shell)
+    {
+      for (int v : mesh.tets[s])
+      {
+        if (v != a && v != b && ctx.distance(p, m, v) < minDistance)
+        {
+          return -1;
+        }
+      }
+    }
+  }
   const int pv = mesh.addVertex(p, m, kind);
   std::vector<NewTet> added;
   added.reserve(shell.size() * 2);

@@ -17,6 +17,8 @@ namespace metricalign
 double metricMidpointParameter(double la, double lb);
 
 /// Splits edge (a, b); returns the new vertex id or -1.
-int splitEdge(AdaptContext& ctx, int a, int b, double minQuality);
+/// `minDistance` > 0 also refuses a point closer than that (metric) to a vertex of the shell
+/// (two long edges of one tet split at nearby points would leave a very short edge).
+int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDistance = 0.0);
 
 } // namespace metricalign

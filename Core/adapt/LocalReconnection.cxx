@@ -1,6 +1,7 @@
 #include "adapt/LocalReconnection.h"
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_set>
 
 namespace metricalign
@@ -96,6 +97,69 @@ bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& she
   }
   return false;
 }
+/// Best triangulation (max-min quality of the two tets on each triangle) of the polygon
+/// ring[0..n-1] for apexes a and b; fills `added` when it beats oldMin * (1 + minGain).
+bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
+  double oldMin, double minGain, std::vector<NewTet>& added)
+{
+  const int n = static_cast<int>(ring.size());
+  auto triQ = [&](int i, int k, int j) {
+    const double qa = ctx.quality({ { a, ring[i], ring[k], ring[j] } });
+    if (qa <= oldMin)
+    {
+      return qa; // cannot help: skip the second evaluation
+    }
+    const double qb = ctx.quality({ { b, ring[i], ring[j], ring[k] } });
+    return std::min(qa, qb);
+  };
+  double best[8][8];
+  int split[8][8];
+  for (int len = 1; len < n; ++len)
+  {
+    for (int i = 0; i + len < n; ++i)
+    {
+      const int j = i + len;
+      split[i][j] = -1;
+      if (len == 1)
+      {
+        best[i][j] = 1e300;
+        continue;
+      }
+      best[i][j] = -1.0;
+      for (int k = i + 1; k < j; ++k)
+      {
+        const double q = std::min({ best[i][k], best[k][j], triQ(i, k, j) });
+        if (q > best[i][j])
+        {
+          best[i][j] = q;
+          split[i][j] = k;
+        }
+      }
+    }
+  }
+  const double newMin = best[0][n - 1];
+  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  {
+    return false;
+  }
+  added.clear();
+  std::vector<std::array<int, 2>> stack{ { { 0, n - 1 } } };
+  while (!stack.empty())
+  {
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    if (j - i < 2)
+    {
+      continue;
+    }
+    const int k = split[i][j];
+    added.push_back({ { { a, ring[i], ring[k], ring[j] } }, region });
+    added.push_back({ { { b, ring[i], ring[j], ring[k] } }, region });
+    stack.push_back({ { i, k } });
+    stack.push_back({ { k, j } });
+  }
+  return true;
+}
 } // namespace
 
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
@@ -119,60 +183,10 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
-  const int n = static_cast<int>(ring.size());
-  // q(i, k, j): the two tets on triangle (c_i, c_k, c_j), i < k < j.
-  auto triQ = [&](int i, int k, int j) {
-    const double qa = ctx.quality({ { a, ring[i], ring[k], ring[j] } });
-    const double qb = ctx.quality({ { b, ring[i], ring[j], ring[k] } });
-    return std::min(qa, qb);
-  };
-  double best[8][8];
-  int split[8][8];
-  for (int len = 1; len < n; ++len)
-  {
-    for (int i = 0; i + len < n; ++i)
-    {
-      const int j = i + len;
-      if (len == 1)
-      {
-        best[i][j] = 1e300;
-        split[i][j] = -1;
-        continue;
-      }
-      best[i][j] = -1.0;
-      split[i][j] = -1;
-      for (int k = i + 1; k < j; ++k)
-      {
-        const double q = std::min({ best[i][k], best[k][j], triQ(i, k, j) });
-        if (q > best[i][j])
-        {
-          best[i][j] = q;
-          split[i][j] = k;
-        }
-      }
-    }
-  }
-  const double newMin = best[0][n - 1];
-  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  std::vector<NewTet> added;
+  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added))
   {
     return false;
-  }
-  std::vector<NewTet> added;
-  std::vector<std::array<int, 2>> stack{ { { 0, n - 1 } } };
-  const int region = mesh.region[shell[0]];
-  while (!stack.empty())
-  {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    if (j - i < 2)
-    {
-      continue;
-    }
-    const int k = split[i][j];
-    added.push_back({ { { a, ring[i], ring[k], ring[j] } }, region });
-    added.push_back({ { { b, ring[i], ring[j], ring[k] } }, region });
-    stack.push_back({ { i, k } });
-    stack.push_back({ { k, j } });
   }
   if (!mesh.replace(shell, added))
   {
@@ -246,6 +260,151 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
   return true;
 }
 
+bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) || ctx.boundary.isNonManifoldEdge(a, b))
+  {
+    return false;
+  }
+  std::vector<int> shell;
+  if (startTet >= 0)
+  {
+    mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    mesh.shell(a, b, shell);
+  }
+  if (shell.size() < 2 || shell.size() > 7)
+  {
+    return false;
+  }
+  // The two boundary faces (a, b, x): exactly two, on the domain boundary, one tag.
+  int t0 = -1, tag = -1, tagged = 0;
+  for (int t : shell)
+  {
+    if (mesh.region[t] != mesh.region[shell[0]])
+    {
+      return false;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int v = mesh.tets[t][i];
+      if (v == a || v == b || mesh.faceTag[t][i] < 0)
+      {
+        continue;
+      }
+      if (mesh.neighbours[t][i] >= 0 || (tag >= 0 && mesh.faceTag[t][i] != tag))
+      {
+        return false;
+      }
+      tag = mesh.faceTag[t][i];
+      ++tagged;
+      if (t0 < 0)
+      {
+        t0 = t;
+      }
+    }
+  }
+  if (tagged != 2 || t0 < 0)
+  {
+    return false;
+  }
+  // Chain r0..rk from one boundary face to the other around ab.
+  std::vector<int> ring;
+  {
+    int u = -1, w = -1;
+    for (int i = 0; i < 4; ++i)
+    {
+      const int v = mesh.tets[t0][i];
+      if (v != a && v != b)
+      {
+        if (mesh.faceTag[t0][i] >= 0)
+        {
+          w = v; // face opposite w is the boundary face (a, b, u)
+        }
+        else
+        {
+          u = v;
+        }
+      }
+    }
+    if (u < 0 || w < 0)
+    {
+      return false; // t0 has both faces on the boundary: a cap, leave it
+    }
+    ring.push_back(u);
+    ring.push_back(w);
+    int t = t0;
+    for (std::size_t step = 0; step < shell.size(); ++step)
+    {
+      const int lu = mesh.localIndex(t, ring[ring.size() - 2]);
+      if (mesh.faceTag[t][lu] >= 0)
+      {
+        break; // reached the second boundary face
+      }
+      const int n = mesh.neighbours[t][lu];
+      if (n < 0)
+      {
+        return false;
+      }
+      t = n;
+      int x = -1;
+      for (int v : mesh.tets[t])
+      {
+        if (v != a && v != b && v != ring.back())
+        {
+          x = v;
+        }
+      }
+      ring.push_back(x);
+    }
+    if (ring.size() != shell.size() + 1)
+    {
+      return false;
+    }
+    // Orientation: (a, b, r0, r1) must be positive.
+    std::array<int, 4> probe{ { a, b, ring[0], ring[1] } };
+    if (ctx.quality(probe) <= 0.0)
+    {
+      std::reverse(ring.begin(), ring.end());
+    }
+  }
+  const int r0 = ring.front(), rk = ring.back();
+  // Keep the geometry: both boundary faces (nearly) coplanar.
+  const Vec3 n1 = (mesh.points[b] - mesh.points[a]).cross(mesh.points[r0] - mesh.points[a]).normalized();
+  const Vec3 n2 = (mesh.points[rk] - mesh.points[a]).cross(mesh.points[b] - mesh.points[a]).normalized();
+  if (std::abs(n1.dot(n2)) < 0.99939) // 2 degrees
+  {
+    return false;
+  }
+  std::vector<int> existing;
+  mesh.shell(r0, rk, existing);
+  if (!existing.empty())
+  {
+    return false;
+  }
+  double oldMin = 1e300;
+  for (int t : shell)
+  {
+    oldMin = std::min(oldMin, ctx.tetQuality(t));
+  }
+  std::vector<NewTet> added;
+  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added))
+  {
+    return false;
+  }
+  const std::array<int, 3> fa = sortedKey(a, r0, rk), fb = sortedKey(b, r0, rk);
+  auto tagOf = [&](const std::array<int, 3>& key) { return key == fa || key == fb ? tag : -1; };
+  if (!mesh.replace(shell, added, tagOf, true))
+  {
+    return false;
+  }
+  ++ctx.stats.swapped;
+  return true;
+}
+
 std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -280,7 +439,9 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
       static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
       if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])).second)
       {
-        done = swapEdge(ctx, v[ea[e]], v[eb[e]], minGain, t);
+        const int va = v[ea[e]], vb = v[eb[e]];
+        const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
+        done = swapEdge(ctx, va, vb, minGain, t) || (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdge(ctx, va, vb, minGain, t));
       }
     }
     for (int i = 0; i < 4 && !done; ++i)

@@ -9,7 +9,7 @@
 /// min-max-angle rule of AFLR, expressed in the measure the output is judged by. The best
 /// triangulation of the ring around an edge is found by dynamic programming over the ring
 /// polygon (max over triangulations of the min quality). Tagged (boundary / interface) faces
-/// are never swapped, so the boundary and the interfaces are untouched.
+/// are never swapped by the volume swaps (surface flips are separate, within planar patches).
 #pragma once
 
 #include "adapt/AdaptContext.h"
@@ -19,6 +19,11 @@ namespace metricalign
 
 /// Tries to remove edge (a, b) by an edge swap; true if done.
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
+
+/// Surface flip as a volume operation: boundary edge (a, b) inside one planar patch (its two
+/// boundary faces coplanar within 2 degrees) is replaced by the edge joining the faces' apexes;
+/// the open shell is re-triangulated by the same dynamic programme. True if done.
+bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 
 /// Tries the 2-3 swap of face i of tet t; true if done.
 bool swapFace(AdaptContext& ctx, int t, int i, double minGain);

@@ -303,7 +303,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     };
     for (int round = 0; round < 3; ++round)
     {
-      if (removeVertices(ctx, coarsePoints()) == 0)
+      // Any valid tet will do here: the region is re-meshed by the placement.
+      if (removeVertices(ctx, coarsePoints(), 0.0, 1e300) == 0)
       {
         break;
       }
@@ -313,7 +314,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     placeVolumePoints(ctx);
 
     timer.begin("cleanup", 0.5);
-    removeVertices(ctx, coarsePoints());
+    removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
     ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
@@ -331,7 +332,9 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     {
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
       ++stats.iterations;
-      if (optimizationCycle(ctx, bands) == 0)
+      const std::size_t changes = optimizationCycle(ctx, bands);
+      stats.changesPerIteration.push_back(changes);
+      if (changes == 0)
       {
         break;
       }

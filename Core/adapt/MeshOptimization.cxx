@@ -10,7 +10,7 @@
 namespace metricalign
 {
 
-std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices)
+std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength)
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t removed = 0;
@@ -32,7 +32,7 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices)
     for (const auto& [l, n] : order)
     {
       (void)l;
-      if (collapseEdge(ctx, v, n, 1e-3, 4.0))
+      if (collapseEdge(ctx, v, n, minQuality, maxLength))
       {
         ++removed;
         break;
@@ -71,7 +71,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     {
       break;
     }
-    changes += splitEdge(ctx, e[0], e[1], 0.0) >= 0 ? 1 : 0;
+    changes += splitEdge(ctx, e[0], e[1], 0.0, 0.5) >= 0 ? 1 : 0;
   }
   for (const auto& [l, e] : shortE)
   {

@@ -25,7 +25,8 @@ struct OptimizationBands
 
 std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
 
-/// Removes the given interior vertices by collapsing each onto its best neighbour.
-std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices);
+/// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
+/// when the new tets have quality > minQuality and edges <= maxLength.
+std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength);
 
 } // namespace metricalign

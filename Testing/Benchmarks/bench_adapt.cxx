@@ -111,6 +111,9 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     for (const auto& [name, t] : r.stats.stageSeconds)
       std::printf(" %s %.2f", name.c_str(), t);
     std::printf(" | rejected close %zu other %zu", r.stats.rejectedTooClose, r.stats.rejectedOutside);
+    std::printf(" | changes/iteration");
+    for (std::size_t c : r.stats.changesPerIteration)
+      std::printf(" %zu", c);
     std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n", r.stats.inserted,
       r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
     std::fflush(stdout);
