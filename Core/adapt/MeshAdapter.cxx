@@ -334,7 +334,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       ++stats.iterations;
       const std::size_t changes = optimizationCycle(ctx, bands);
       stats.changesPerIteration.push_back(changes);
-      if (changes == 0)
+      // Converged when a cycle changes less than 0.2% of the tets (later cycles only churn).
+      if (changes == 0 || (it >= 2 && changes * 500 < mesh.liveTetCount()))
       {
         break;
       }

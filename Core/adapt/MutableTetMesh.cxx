@@ -234,7 +234,7 @@ void MutableTetMesh::ball(int v, std::vector<int>& out)
 
 void MutableTetMesh::shell(int a, int b, std::vector<int>& out)
 {
-  std::vector<int> tmp;
+  std::vector<int>& tmp = scratchBall;
   ball(a, tmp);
   out.clear();
   for (int t : tmp)
@@ -274,7 +274,7 @@ void MutableTetMesh::shellFrom(int start, int a, int b, std::vector<int>& out)
 
 void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
 {
-  std::vector<int> b;
+  std::vector<int>& b = scratchBall;
   ball(v, b);
   out.clear();
   for (int t : b)

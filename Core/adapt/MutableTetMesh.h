@@ -130,6 +130,7 @@ private:
   void commit(const std::vector<int>& removed, const std::vector<NewTet>& added,
     const std::vector<int>& pendingTags);
   std::vector<int> pending;
+  std::vector<int> scratchBall;
 };
 
 /// Sorted key of three vertex ids.
