@@ -196,6 +196,35 @@ for placement in ["Standard", "Orthogonal"]:
     note("regions and interface, %s" % placement, bad)
 
 
+# 4b. Three regions meeting along the interior edge x = y = 1 of a 2x2x1 block (1: x,y < 1;
+# 2: x > 1, y < 1; 3: y > 1): every tet stays in its region, each region keeps its volume.
+quadrant = {(0, 0, 0): 1, (1, 0, 0): 2, (0, 1, 0): 3, (1, 1, 0): 3}
+block = C.cube_union(list(quadrant), resolution=2, metric=C.uniform_metric(0.15),
+                     region=lambda i, j, k: quadrant[(i, j, k)])
+run = C.run_mesher(T.producer(block), Placement="Standard")
+bad = ["three regions: error %s" % run.errors] if run.errors else []
+if not bad:
+    bad = C.validate(run.mesh, C.Reference(block, 4.0), "three regions")
+    region = run.mesh.GetCellData().GetArray("RegionId")
+    if region is None:
+        bad.append("three regions: RegionId missing")
+    else:
+        r = vtk_to_numpy(region)
+        Pm = C.points_of(run.mesh)
+        tets = C.tets_of(run.mesh)[0]
+        X, tol = Pm[tets], 1e-12
+        inside = {1: (X[:, :, 0] <= 1 + tol) & (X[:, :, 1] <= 1 + tol),
+                  2: (X[:, :, 0] >= 1 - tol) & (X[:, :, 1] <= 1 + tol), 3: X[:, :, 1] >= 1 - tol}
+        vol = C.signed_volumes(Pm, tets)
+        for rid, expected_volume in [(1, 1.0), (2, 1.0), (3, 2.0)]:
+            outside = ~np.all(inside[rid][r == rid], axis=1)
+            if np.any(outside):
+                bad.append("three regions: %d tets of region %d outside it" % (int(outside.sum()), rid))
+            if abs(vol[r == rid].sum() - expected_volume) > 1e-9:
+                bad.append("three regions: region %d volume %.15g, expected %g" % (
+                    rid, vol[r == rid].sum(), expected_volume))
+note("three regions meeting at an edge", bad)
+
 # 5. Abort: an observer aborts at the first progress event inside the engine (value > 0);
 # the filter returns promptly, leaves an empty output, and the next run works.
 def abort_case(source, what, then_rerun, when=lambda value, stage: value > 0.0):
