@@ -368,3 +368,30 @@ TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
   const testmesh::Mesh thin = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 1e-5));
   expectValid(run(thin, aniso, PointPlacement::Standard), 1e-5);
 }
+
+TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
+{
+  const testmesh::Mesh cube = testmesh::box(3, 3, 3);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  AdaptInput in;
+  in.points = &cube.points;
+  in.tets = &cube.tets;
+  in.metric = &metric;
+  AdaptOptions o;
+  o.keepInputBoundary = true;
+  o.placement = PointPlacement::Standard;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, o, np);
+  expectValid(r, 1.0);
+  // The boundary is exactly the input's: 6 faces x 3 x 3 quads x 2 triangles, input points only.
+  EXPECT_EQ(r.boundaryFaces.size(), 108u);
+  for (const auto& f : r.boundaryFaces)
+    for (int v : f)
+    {
+      const Vec3 g = r.points[v] * 3.0;
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(g[k], std::round(g[k]), 1e-12);
+    }
+  // ...while the interior was refined.
+  EXPECT_GT(r.tets.size(), 3u * cube.tets.size());
+}
