@@ -3,14 +3,18 @@
 set(classes
   vtkAnalyticMetric
   vtkMetricMeshQuality
-  vtkMetricAlignedMesher)
+  vtkMetricAlignedMesher
+  vtkMetricFromField
+  vtkMetricTransferFields)
 
 set(private_sources
   MetricAlignVTKConversion.cxx
+  MetricAlignFieldTransfer.cxx
   MetricQualityArrays.cxx)
 set(private_headers
   MetricAlignArrayNames.h
   MetricAlignVTKConversion.h
+  MetricAlignFieldTransfer.h
   MetricQualityArrays.h)
 
 vtk_module_add_module(MetricAlign::Filters

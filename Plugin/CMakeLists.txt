@@ -5,4 +5,6 @@ paraview_add_plugin(MetricAlign
   SERVER_MANAGER_XML
     "${CMAKE_CURRENT_SOURCE_DIR}/AnalyticMetric.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/MetricMeshQuality.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/MetricAlignedMesher.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricAlignedMesher.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricFromField.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricTransferFields.xml")

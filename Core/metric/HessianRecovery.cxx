@@ -1,12 +1,14 @@
 #include "metric/HessianRecovery.h"
 
 #include "mesh/MeshEdges.h"
+#include "quality/ChunkedParallel.h"
 
 #include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 namespace metricalign
 {
@@ -50,40 +52,39 @@ namespace
 
 using FitMatrix = Eigen::MatrixXd;
 
-/// Grows `ring` (points at graph distance 1..k of v, v excluded) by one ring. `stamp` marks
-/// the members with `v + 1`-specific tags so the array never needs clearing.
-void growRing(const PointAdjacency& adj, int v, std::vector<int>& ring, std::size_t& frontBegin,
-  std::vector<int>& stamp, int tag)
+/// Grows `ring` (the points at graph distance 1..k of v, v excluded; `front` those at distance
+/// k) by one ring. Membership is checked in the sorted copy `sorted`, so no array over all
+/// points is needed and chunks of points can be processed in parallel.
+void growRing(const PointAdjacency& adj, int v, std::vector<int>& ring, std::vector<int>& front,
+  std::vector<int>& sorted, std::vector<int>& scratch)
 {
-  const std::size_t frontEnd = ring.size();
+  scratch.clear();
   if (ring.empty())
   {
-    stamp[static_cast<std::size_t>(v)] = tag;
-    for (int k = adj.offsets[static_cast<std::size_t>(v)];
-         k < adj.offsets[static_cast<std::size_t>(v) + 1]; ++k)
-    {
-      const int j = adj.ids[static_cast<std::size_t>(k)];
-      stamp[static_cast<std::size_t>(j)] = tag;
-      ring.push_back(j);
-    }
-    frontBegin = 0;
-    return;
+    front.assign(1, v);
+    sorted.assign(1, v);
   }
-  for (std::size_t r = frontBegin; r < frontEnd; ++r)
+  for (int i : front)
   {
-    const int i = ring[r];
-    for (int k = adj.offsets[static_cast<std::size_t>(i)];
-         k < adj.offsets[static_cast<std::size_t>(i) + 1]; ++k)
+    for (int k = adj.offsets[static_cast<std::size_t>(i)]; k < adj.offsets[static_cast<std::size_t>(i) + 1]; ++k)
     {
-      const int j = adj.ids[static_cast<std::size_t>(k)];
-      if (stamp[static_cast<std::size_t>(j)] != tag)
-      {
-        stamp[static_cast<std::size_t>(j)] = tag;
-        ring.push_back(j);
-      }
+      scratch.push_back(adj.ids[static_cast<std::size_t>(k)]);
     }
   }
-  frontBegin = frontEnd;
+  std::sort(scratch.begin(), scratch.end());
+  scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  front.clear();
+  for (int j : scratch)
+  {
+    if (!std::binary_search(sorted.begin(), sorted.end(), j))
+    {
+      front.push_back(j);
+    }
+  }
+  ring.insert(ring.end(), front.begin(), front.end());
+  const std::size_t old = sorted.size();
+  sorted.insert(sorted.end(), front.begin(), front.end());
+  std::inplace_merge(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(old), sorted.end());
 }
 
 /// Weighted scaled quadratic fit at v over `ring`; false when rank-deficient or worse
@@ -188,62 +189,76 @@ HessianRecoveryResult recoverHessians(const TetMesh& mesh, const double* values,
 
   const PointAdjacency adj = buildPointAdjacency(mesh);
   result.hessians.assign(n, SymmetricTensor{ { 0, 0, 0, 0, 0, 0 } });
-  std::vector<char> recovered(n, 0);
-  std::vector<int> stamp(n, -1);
-  std::vector<int> ring;
-  FitMatrix a;
-  Eigen::VectorXd b;
+  // Per-point outcome (per-item outputs keep the parallel loop deterministic).
+  enum Outcome : char
+  {
+    kFailed = 0,
+    kFirstRing,
+    kGrown,
+    kFallback,
+    kIsolated
+  };
+  std::vector<char> outcome(n, kFailed);
   const int degree = options.degree >= 3 ? 3 : 2;
   const int unknowns = degree == 3 ? 19 : 9;
   const int minNeighbours = options.minNeighbours > 0 ? std::max(options.minNeighbours, unknowns)
                                                       : (degree == 3 ? 30 : 12);
   const int maxRings = std::max(options.maxRings, 1);
-  const std::size_t progressStride = 16384;
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    if (progress && v % progressStride == 0)
+  NullProgress none;
+  const ChunkedStage stage{ progress ? *progress : static_cast<ProgressObserver&>(none), 0.0, 1.0,
+    "Hessian recovery" };
+  const int threads = options.threads > 0
+    ? options.threads
+    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  parallelChunks(n, 1024, threads, stage, [&](std::size_t first, std::size_t last) {
+    std::vector<int> ring, front, sorted, scratch;
+    FitMatrix a;
+    Eigen::VectorXd b;
+    for (std::size_t v = first; v < last; ++v)
     {
-      progress->progress(static_cast<double>(v) / static_cast<double>(n), "Hessian recovery");
-      if (progress->shouldAbort())
+      const int vi = static_cast<int>(v);
+      if (adj.offsets[v] == adj.offsets[v + 1])
       {
-        throw AbortedError{ "Hessian recovery" };
-      }
-    }
-    const int vi = static_cast<int>(v);
-    if (adj.offsets[v] == adj.offsets[v + 1])
-    {
-      ++result.isolatedPoints;
-      recovered[v] = 1;
-      continue;
-    }
-    ring.clear();
-    std::size_t frontBegin = 0;
-    bool done = false;
-    for (int rings = 1; rings <= maxRings && !done; ++rings)
-    {
-      growRing(adj, vi, ring, frontBegin, stamp, vi);
-      if (static_cast<int>(ring.size()) < minNeighbours && rings < maxRings)
-      {
+        outcome[v] = kIsolated;
         continue;
       }
-      done = fitPolynomial(
-        mesh, values, vi, ring, degree, options.maxCondition, a, b, result.hessians[v]);
-      if (done && rings > 1)
+      ring.clear();
+      bool done = false;
+      int rings = 1;
+      for (; rings <= maxRings && !done; ++rings)
       {
-        ++result.grownPoints;
+        growRing(adj, vi, ring, front, sorted, scratch);
+        const bool exhausted = front.empty();
+        if (static_cast<int>(ring.size()) < minNeighbours && rings < maxRings && !exhausted)
+        {
+          continue;
+        }
+        done = fitPolynomial(
+          mesh, values, vi, ring, degree, options.maxCondition, a, b, result.hessians[v]);
+        if (done)
+        {
+          outcome[v] = rings > 1 ? kGrown : kFirstRing;
+        }
+        if (exhausted)
+        {
+          break; // the connected component is exhausted
+        }
       }
-      if (frontBegin == ring.size())
+      if (!done && degree == 3 &&
+        fitPolynomial(mesh, values, vi, ring, 2, options.maxCondition, a, b, result.hessians[v]))
       {
-        break; // the connected component is exhausted
+        // Too few or too flat neighbours for a cubic: a quadratic may still be determined.
+        outcome[v] = kFallback;
       }
     }
-    if (!done && degree == 3)
-    {
-      // Too few or too flat neighbours for a cubic: a quadratic may still be determined.
-      done = fitPolynomial(mesh, values, vi, ring, 2, options.maxCondition, a, b, result.hessians[v]);
-      result.quadraticFallbackPoints += done ? 1 : 0;
-    }
-    recovered[v] = done ? 1 : 0;
+  });
+  std::vector<char> recovered(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    recovered[v] = outcome[v] != kFailed ? 1 : 0;
+    result.isolatedPoints += outcome[v] == kIsolated ? 1 : 0;
+    result.grownPoints += outcome[v] == kGrown ? 1 : 0;
+    result.quadraticFallbackPoints += outcome[v] == kFallback ? 1 : 0;
   }
 
   // Degenerate points borrow the mean of their recovered neighbours.

@@ -52,6 +52,8 @@ struct HessianRecoveryOptions
   double maxCondition = 1e6;
   /// Largest neighbourhood, in rings (>= 1).
   int maxRings = 4;
+  /// Worker threads (0: all hardware threads). The result is identical for any count.
+  int threads = 0;
 };
 
 struct HessianRecoveryResult

@@ -25,6 +25,11 @@ const Command kCommands[] = {
     runAnalyticCommand },
   { "box", "metricalign box N -o OUT.vtu   (unit box, N^3 hexahedra split into 6 tetrahedra each)",
     runBoxCommand },
+  { "metric",
+    "metricalign metric IN --field NAME (--complexity C | --vertices N) [--p P] [--hmin H]\n"
+    "            [--hmax H] [--max-anisotropy A] [--gradation B] [--component K]\n"
+    "            [--fields \"A,B:1\"] [--fit-degree 2|3] [--allow-large] -o OUT.vtu",
+    runMetricCommand },
 };
 
 void printUsage(std::ostream& out)

@@ -96,15 +96,18 @@ std::pair<double, double> smoothErrors(const TetMesh& mesh, double margin, int d
 
 TEST(HessianRecovery, ExactOnQuadraticsOnPerturbedMesh)
 {
-  const TetMesh mesh = fieldtest::kuhnBox(6, 0.25);
-  ASSERT_EQ(countNonPositiveTets(mesh), 0u);
-  for (int degree : { 3, 2 })
+  for (double perturbation : { 0.25, 0.0 })
   {
-    const double err = maxErrorOnQuadratic(mesh, Quadratic(), degree);
-    std::printf("[ figures ] quadratic exactness, degree-%d fit, perturbed Kuhn 6^3 (boundary "
-                "incl.): rel. max error %.3g\n",
-      degree, err);
-    EXPECT_LT(err, 1e-9);
+    const TetMesh mesh = fieldtest::kuhnBox(6, perturbation);
+    ASSERT_EQ(countNonPositiveTets(mesh), 0u);
+    for (int degree : { 3, 2 })
+    {
+      const double err = maxErrorOnQuadratic(mesh, Quadratic(), degree);
+      std::printf("[ figures ] quadratic exactness, degree-%d fit, %s Kuhn 6^3 (boundary "
+                  "incl.): rel. max error %.3g\n",
+        degree, perturbation > 0 ? "perturbed" : "uniform", err);
+      EXPECT_LT(err, 1e-9);
+    }
   }
 }
 
@@ -239,4 +242,23 @@ TEST(HessianRecovery, DegenerateNeighbourhoodsBorrowFromNeighbours)
   {
     EXPECT_TRUE(toMat(h).allFinite());
   }
+}
+
+TEST(HessianRecovery, IdenticalForAnyThreadCount)
+{
+  const TetMesh mesh = fieldtest::kuhnBox(12, 0.2);
+  std::vector<double> values;
+  for (const Vec3& p : mesh.points)
+  {
+    values.push_back(smooth(p));
+  }
+  HessianRecoveryOptions one;
+  one.threads = 1;
+  HessianRecoveryOptions four;
+  four.threads = 4;
+  const auto a = recoverHessians(mesh, values.data(), one);
+  const auto b = recoverHessians(mesh, values.data(), four);
+  ASSERT_TRUE(a.ok && b.ok);
+  EXPECT_EQ(a.hessians, b.hessians);
+  EXPECT_EQ(a.grownPoints, b.grownPoints);
 }

@@ -1,0 +1,324 @@
+#include "vtkMetricFromField.h"
+
+#include "MetricAlignArrayNames.h"
+#include "MetricAlignVTKConversion.h"
+#include "metric/HessianRecovery.h"
+#include "metric/MultiscaleMetric.h"
+
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkStringArray.h"
+#include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+vtkStandardNewMacro(vtkMetricFromField);
+
+namespace
+{
+using namespace metricalign;
+
+struct FieldChoice
+{
+  std::string name;
+  int component = -1; ///< -1: magnitude
+};
+
+std::vector<FieldChoice> parseFieldList(const char* text)
+{
+  std::vector<FieldChoice> fields;
+  std::string s = text ? text : "";
+  std::replace(s.begin(), s.end(), ',', ' ');
+  std::istringstream in(s);
+  std::string token;
+  while (in >> token)
+  {
+    FieldChoice f;
+    const auto colon = token.rfind(':');
+    if (colon != std::string::npos && colon + 1 < token.size() &&
+      token.find_first_not_of("0123456789", colon + 1) == std::string::npos)
+    {
+      f.component = std::stoi(token.substr(colon + 1));
+      token = token.substr(0, colon);
+    }
+    f.name = token;
+    fields.push_back(f);
+  }
+  return fields;
+}
+
+/// One value per point: the component, or the magnitude of a multi-component array.
+bool fieldValues(vtkDataArray* a, int component, std::vector<double>& values, std::string& message)
+{
+  const int nc = a->GetNumberOfComponents();
+  if (component >= nc)
+  {
+    message = std::string("field '") + a->GetName() + "' has " + std::to_string(nc) +
+      " component(s); component " + std::to_string(component) + " does not exist";
+    return false;
+  }
+  values.resize(static_cast<std::size_t>(a->GetNumberOfTuples()));
+  for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
+  {
+    if (nc == 1 || component >= 0)
+    {
+      values[static_cast<std::size_t>(i)] = a->GetComponent(i, nc == 1 ? 0 : component);
+      continue;
+    }
+    double s = 0.0;
+    for (int c = 0; c < nc; ++c)
+    {
+      const double v = a->GetComponent(i, c);
+      s += v * v;
+    }
+    values[static_cast<std::size_t>(i)] = std::sqrt(s);
+  }
+  return true;
+}
+
+/// Values at the Steiner points: the mean over the vertices of their cell.
+void extendToSteinerPoints(vtkUnstructuredGrid* input, const TetrahedralizeResult& cells,
+  std::vector<double>& values)
+{
+  values.resize(cells.mesh.points.size(), 0.0);
+  for (std::size_t k = 0; k < cells.steinerPointCells.size(); ++k)
+  {
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    input->GetCellPoints(cells.steinerPointCells[k], count, ids);
+    double s = 0.0;
+    for (vtkIdType j = 0; j < count; ++j)
+    {
+      s += values[static_cast<std::size_t>(ids[j])];
+    }
+    values[cells.numInputPoints + k] = count > 0 ? s / static_cast<double>(count) : 0.0;
+  }
+}
+
+void addFieldValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+} // namespace
+
+vtkMetricFromField::vtkMetricFromField()
+{
+  this->SetArrayName(metricalign::names::Metric);
+  this->SetAdditionalFields("");
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkMetricFromField::~vtkMetricFromField()
+{
+  this->SetArrayName(nullptr);
+  this->SetAdditionalFields(nullptr);
+}
+
+int vtkMetricFromField::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Metric From Field needs an unstructured grid on its input.");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    output->Initialize();
+    return 1;
+  }
+  if (!this->ArrayName || !*this->ArrayName)
+  {
+    vtkErrorMacro("The output array name is empty.");
+    return 0;
+  }
+
+  // The fields: input array 0 (+ component), then the additional list.
+  std::vector<FieldChoice> choices;
+  {
+    int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* selected = this->GetInputArrayToProcess(0, input, association);
+    vtkInformation* info = this->GetInputArrayInformation(0);
+    const char* selectedName =
+      info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+    if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    {
+      vtkErrorMacro("The field '" << selected->GetName()
+                                  << "' is cell data; Metric From Field needs a point field "
+                                     "(apply Cell Data to Point Data first).");
+      return 0;
+    }
+    if (!selected)
+    {
+      if (selectedName && input->GetCellData()->GetArray(selectedName))
+      {
+        vtkErrorMacro("The field '" << selectedName
+                                    << "' is cell data; Metric From Field needs a point field "
+                                       "(apply Cell Data to Point Data first).");
+      }
+      else if (selectedName && *selectedName)
+      {
+        vtkErrorMacro("No point array named '" << selectedName << "'.");
+      }
+      else
+      {
+        vtkErrorMacro("No field selected: choose a point scalar or vector array.");
+      }
+      return 0;
+    }
+    choices.push_back({ selected->GetName() ? selected->GetName() : "", this->Component });
+  }
+  for (const FieldChoice& f : parseFieldList(this->AdditionalFields))
+  {
+    choices.push_back(f);
+  }
+  std::vector<std::vector<double>> values(choices.size());
+  std::vector<double> ranges(choices.size());
+  for (std::size_t k = 0; k < choices.size(); ++k)
+  {
+    vtkDataArray* a = input->GetPointData()->GetArray(choices[k].name.c_str());
+    if (!a)
+    {
+      if (input->GetCellData()->GetArray(choices[k].name.c_str()))
+      {
+        vtkErrorMacro("The field '" << choices[k].name
+                                    << "' is cell data; Metric From Field needs a point field "
+                                       "(apply Cell Data to Point Data first).");
+      }
+      else
+      {
+        vtkErrorMacro("No point array named '" << choices[k].name << "'.");
+      }
+      return 0;
+    }
+    std::string message;
+    if (!fieldValues(a, choices[k].component, values[k], message))
+    {
+      vtkErrorMacro(<< message << ".");
+      return 0;
+    }
+    const auto mm = std::minmax_element(values[k].begin(), values[k].end());
+    ranges[k] = std::isfinite(*mm.second - *mm.first) ? *mm.second - *mm.first : 0.0;
+  }
+
+  this->SetProgressText("tetrahedralising the input");
+  const TetrahedralizeResult cells = toCoreTetrahedra(input);
+  if (!cells.ok)
+  {
+    vtkErrorMacro("Cannot use the input cells: " << cells.message);
+    return 0;
+  }
+  if (cells.mesh.tets.empty())
+  {
+    vtkErrorMacro("Metric From Field needs a 3D grid: the input has no volumetric cells ("
+      << input->GetNumberOfCells() << " cells; 2D grids and surfaces are not supported).");
+    return 0;
+  }
+
+  AlgorithmProgress progress(this, 0.0, 1.0);
+  std::vector<std::vector<SymmetricTensor>> hessians(choices.size());
+  HessianRecoveryOptions recovery;
+  recovery.degree = this->FitDegree;
+  try
+  {
+    for (std::size_t k = 0; k < choices.size(); ++k)
+    {
+      extendToSteinerPoints(input, cells, values[k]);
+      ProgressRange range(progress, 0.7 * k / choices.size(), 0.7 * (k + 1) / choices.size());
+      HessianRecoveryResult r = recoverHessians(cells.mesh, values[k].data(), recovery, &range);
+      if (!r.ok)
+      {
+        vtkErrorMacro("Field '" << choices[k].name << "': " << r.message << ".");
+        return 0;
+      }
+      hessians[k] = std::move(r.hessians);
+    }
+    MultiscaleOptions options;
+    options.p = this->P;
+    options.targetComplexity = this->TargetMode == TARGET_VERTICES
+      ? this->TargetVertices / kVerticesPerComplexity
+      : this->TargetComplexity;
+    options.hMin = this->HMin;
+    options.hMax = this->HMax;
+    options.maxAnisotropy = this->MaxAnisotropy;
+    options.gradation = this->Gradation;
+    options.allowLarge = this->AllowLargeOutput;
+    if (this->TargetMode == TARGET_VERTICES && !(this->TargetVertices > 0))
+    {
+      vtkErrorMacro("The target vertex count must be positive (got " << this->TargetVertices << ").");
+      return 0;
+    }
+    ProgressRange range(progress, 0.7, 1.0);
+    MultiscaleResult m = computeMultiscaleMetric(cells.mesh, hessians, ranges, options, &range);
+    if (!m.ok)
+    {
+      vtkErrorMacro("Cannot build the metric: " << m.message << ".");
+      return 0;
+    }
+    if (!m.message.empty())
+    {
+      vtkWarningMacro(<< m.message << ".");
+    }
+    output->ShallowCopy(input);
+    m.metrics.resize(cells.numInputPoints);
+    output->GetPointData()->AddArray(toVTKMetrics(m.metrics, this->ArrayName));
+    output->GetPointData()->SetActiveTensors(this->ArrayName);
+    vtkNew<vtkDoubleArray> hessian;
+    hessian->SetName("Hessian");
+    hessian->SetNumberOfComponents(6);
+    hessian->SetNumberOfTuples(static_cast<vtkIdType>(cells.numInputPoints));
+    for (std::size_t i = 0; i < cells.numInputPoints; ++i)
+    {
+      hessian->SetTypedTuple(static_cast<vtkIdType>(i), hessians[0][i].data());
+    }
+    output->GetPointData()->AddArray(hessian);
+    vtkFieldData* fd = output->GetFieldData();
+    addFieldValue(fd, names::Complexity, m.complexity);
+    addFieldValue(fd, "MetricTargetComplexity", m.targetComplexity);
+    addFieldValue(fd, "MetricPredictedVertices", m.predictedVertices);
+    vtkNew<vtkStringArray> note;
+    note->SetName("MetricFromFieldMessage");
+    note->InsertNextValue(m.message);
+    fd->AddArray(note);
+  }
+  catch (const AbortedError&)
+  {
+    output->Initialize();
+    return 1;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkMetricFromField::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Component: " << this->Component << "\n";
+  os << indent << "AdditionalFields: " << (this->AdditionalFields ? this->AdditionalFields : "") << "\n";
+  os << indent << "TargetMode: " << this->TargetMode << "\n";
+  os << indent << "TargetComplexity: " << this->TargetComplexity << "\n";
+  os << indent << "TargetVertices: " << this->TargetVertices << "\n";
+  os << indent << "P: " << this->P << "\n";
+  os << indent << "HMin: " << this->HMin << "\n";
+  os << indent << "HMax: " << this->HMax << "\n";
+  os << indent << "MaxAnisotropy: " << this->MaxAnisotropy << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
+  os << indent << "FitDegree: " << this->FitDegree << "\n";
+  os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
+  os << indent << "ArrayName: " << (this->ArrayName ? this->ArrayName : "(none)") << "\n";
+}
