@@ -5,7 +5,9 @@ set(classes
   vtkMetricMeshQuality
   vtkMetricAlignedMesher
   vtkMetricFromField
-  vtkMetricTransferFields)
+  vtkMetricTransferFields
+  vtkGammaMeshReader
+  vtkGammaMeshWriter)
 
 set(private_sources
   MetricAlignVTKConversion.cxx

@@ -7,4 +7,6 @@ paraview_add_plugin(MetricAlign
     "${CMAKE_CURRENT_SOURCE_DIR}/MetricMeshQuality.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/MetricAlignedMesher.xml"
     "${CMAKE_CURRENT_SOURCE_DIR}/MetricFromField.xml"
-    "${CMAKE_CURRENT_SOURCE_DIR}/MetricTransferFields.xml")
+    "${CMAKE_CURRENT_SOURCE_DIR}/MetricTransferFields.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/GammaMeshReader.xml"
+    "${CMAKE_CURRENT_SOURCE_DIR}/GammaMeshWriter.xml")

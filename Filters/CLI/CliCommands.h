@@ -12,6 +12,7 @@ int runQualityCommand(const Arguments& args, CollectingOutputWindow* log);
 int runAnalyticCommand(const Arguments& args, CollectingOutputWindow* log);
 int runBoxCommand(const Arguments& args, CollectingOutputWindow* log);
 int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log);
+int runConvertCommand(const Arguments& args, CollectingOutputWindow* log);
 int runMetricCommand(const Arguments& args, CollectingOutputWindow* log);
 } // namespace cli
 } // namespace metricalign

@@ -25,6 +25,11 @@ const Command kCommands[] = {
     runAnalyticCommand },
   { "box", "metricalign box N -o OUT.vtu   (unit box, N^3 hexahedra split into 6 tetrahedra each)",
     runBoxCommand },
+  { "convert",
+    "metricalign convert IN OUT   (.vtu/.vtk <-> .mesh/.meshb, solution in .sol/.solb beside)\n"
+    "            [--version 0-4] [--metric ARRAY] [--all-point-arrays] [--solution FILE]\n"
+    "            [--no-solution] [--tets-only]",
+    runConvertCommand },
   { "metric",
     "metricalign metric IN --field NAME (--complexity C | --vertices N) [--p P] [--hmin H]\n"
     "            [--hmax H] [--max-anisotropy A] [--gradation B] [--component K]\n"
