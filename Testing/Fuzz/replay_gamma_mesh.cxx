@@ -1,6 +1,7 @@
 // Deterministic replay of the Gamma fuzz entry point (runs in ctest with any compiler): valid
 // seed files of every version and storage, then seeded mutations of them (bit flips, random
 // bytes, interesting words, truncations, insertions, deletions, duplicated chunks, token swaps).
+// `replay_gamma_mesh --write-seeds DIR` writes the seeds as a libFuzzer corpus.
 // Every input is copied into an exactly-sized heap buffer so that sanitizers see any overread.
 #include "io/GammaMesh.h"
 #include "io/GammaSolution.h"
@@ -144,8 +145,22 @@ void run(const std::string& input)
 
 int main(int argc, char** argv)
 {
-  const long iterations = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 4000;
   const std::vector<std::string> base = seeds();
+  if (argc > 2 && std::string(argv[1]) == "--write-seeds")
+  {
+    // A starting corpus for libFuzzer: fuzz_gamma_mesh DIR
+    for (std::size_t i = 0; i < base.size(); ++i)
+    {
+      std::string error;
+      if (!writeGammaFileBytes(std::string(argv[2]) + "/seed" + std::to_string(i), base[i], error))
+      {
+        std::cerr << error << "\n";
+        return 1;
+      }
+    }
+    return 0;
+  }
+  const long iterations = argc > 1 ? std::strtol(argv[1], nullptr, 10) : 4000;
   for (const std::string& seed : base)
   {
     run(seed);
