@@ -325,8 +325,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       bands.splitAbove = 2.0;
       bands.collapseBelow = 0.5;
       bands.maxCollapsedLength = 2.0;
-      bands.swapBelow = 0.3;
-      bands.smoothBelow = 0.35;
+      bands.swapBelow = 0.35;
+      bands.smoothBelow = 0.4;
     }
     for (int it = 0; it < options.maxIterations; ++it)
     {

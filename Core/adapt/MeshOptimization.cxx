@@ -81,7 +81,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     {
       continue;
     }
-    const double floorQ = 0.05;
+    const double floorQ = 0.15;
     if (collapseEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
       collapseEdge(ctx, e[1], e[0], floorQ, bands.maxCollapsedLength))
     {

@@ -202,8 +202,9 @@ std::size_t placeOrthogonal(AdaptContext& ctx)
   };
   flood();
   // Re-seed where the lattice did not reach (a flood can die against the boundary or be
-  // cut off by a narrow passage): the centroid of a tet with an edge longer than 2, if it is
-  // clear of every point by a metric unit, starts a new flood. Tets are scanned in index order (deterministic).
+  // cut off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is
+  // clear of every point by two metric units, starts a new flood. (Smaller gaps are left to
+  // the optimisation's splits: a second lattice there would collide with the first.) Tets are scanned in index order (deterministic).
   for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
   {
     std::size_t seeded = 0;
@@ -224,7 +225,7 @@ std::size_t placeOrthogonal(AdaptContext& ctx)
           longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
         }
       }
-      if (longest <= 2.0)
+      if (longest <= 4.0)
       {
         continue;
       }
@@ -233,10 +234,8 @@ std::size_t placeOrthogonal(AdaptContext& ctx)
       {
         g += 0.25 * mesh.points[w];
       }
-      // Only into clear space (a unit away from every point), so that a new lattice does
-      // not crowd the edge of an existing one.
       int pv = -1;
-      if (insertPoint(ctx, g, t, 1.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
+      if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
       {
         ++inserted;
         ++seeded;
