@@ -131,9 +131,10 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
 
 void runScaling()
 {
+  // 8.49 / h^3 tets: about 1e4, 3e4, 1e5, 3e5, 1e6.
   std::printf("\n== scaling: uniform metric, standard placement, 1 pass from a 10^3 box\n");
   std::vector<double> lx, ly;
-  for (double h : { 0.05, 0.03, 0.02, 0.014, 0.01 })
+  for (double h : { 0.095, 0.064, 0.044, 0.03, 0.0204 })
   {
     const AnalyticMetric analytic(AnalyticMetricKind::Uniform, h, h);
     testmesh::Mesh box = testmesh::box(10, 10, 10);
