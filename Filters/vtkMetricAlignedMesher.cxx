@@ -1,6 +1,7 @@
 #include "vtkMetricAlignedMesher.h"
 
 #include "MetricAlignArrayNames.h"
+#include "MetricAlignFieldTransfer.h"
 #include "MetricAlignVTKConversion.h"
 #include "MetricQualityArrays.h"
 #include "adapt/MeshAdapter.h"
@@ -269,7 +270,7 @@ int vtkMetricAlignedMesher::RequestData(
   options.maxIterations = this->MaximumIterations;
   options.allowLargeOutput = this->AllowLargeOutput;
 
-  AlgorithmProgress progress(this, 0.0, this->ComputeQuality ? 0.9 : 1.0);
+  AlgorithmProgress progress(this, 0.0, 0.85);
   const AdaptResult result = adaptMesh(adaptInput, options, progress);
   if (!result.ok)
   {
@@ -277,7 +278,15 @@ int vtkMetricAlignedMesher::RequestData(
     {
       return 1;
     }
-    vtkErrorMacro("Mesh generation failed: " << result.message);
+    // Core names its option; the user sees the property.
+    std::string reason = result.message;
+    const std::string option = "allowLargeOutput";
+    const std::size_t at = reason.find(option);
+    if (at != std::string::npos)
+    {
+      reason.replace(at, option.size(), "'Allow Large Output'");
+    }
+    vtkErrorMacro("Mesh generation failed: " << reason);
     return 0;
   }
   for (const std::string& target : result.stats.targetsNotMet)
@@ -305,6 +314,22 @@ int vtkMetricAlignedMesher::RequestData(
   json->InsertNextValue(result.stats.toJson());
   output->GetFieldData()->AddArray(json);
   boundary->ShallowCopy(toVTKBoundary(result));
+  if (this->TransferFields)
+  {
+    this->SetProgressText("transferring fields");
+    AlgorithmProgress transferProgress(this, 0.85, 0.9);
+    FieldTransferOptions transfer; // the output's own Metric and region ids win
+    try
+    {
+      transferFields(input, cells, background, output, transfer, &transferProgress);
+    }
+    catch (const AbortedError&)
+    {
+      output->Initialize();
+      boundary->Initialize();
+      return 1;
+    }
+  }
   if (this->ComputeQuality)
   {
     this->SetProgressText("measuring quality");
@@ -343,6 +368,7 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
   os << indent << "RepairMetric: " << this->RepairMetric << "\n";
   os << indent << "ComputeQuality: " << this->ComputeQuality << "\n";
+  os << indent << "TransferFields: " << this->TransferFields << "\n";
   os << indent << "RegionArrayName: " << (this->RegionArrayName ? this->RegionArrayName : "")
      << "\n";
   os << indent << "BoundaryRegionArrayName: "

@@ -83,6 +83,15 @@ public:
   ///@}
 
   ///@{
+  /// Carry every input point array (linear interpolation in the containing input cell) and
+  /// cell array (value of the input cell containing the output cell's centroid) to the output,
+  /// names and types kept. Default on.
+  vtkSetMacro(TransferFields, bool);
+  vtkGetMacro(TransferFields, bool);
+  vtkBooleanMacro(TransferFields, bool);
+  ///@}
+
+  ///@{
   /// Name of an optional integer cell array of region ids whose interfaces are kept.
   /// Default "RegionId" (ignored when absent).
   vtkSetStringMacro(RegionArrayName);
@@ -110,6 +119,7 @@ protected:
   bool AllowLargeOutput = false;
   bool RepairMetric = false;
   bool ComputeQuality = false;
+  bool TransferFields = true;
   char* RegionArrayName = nullptr;
   char* BoundaryRegionArrayName = nullptr;
 

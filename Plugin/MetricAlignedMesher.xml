@@ -94,6 +94,16 @@
         <BooleanDomain name="bool"/>
         <Documentation>Add the Metric Mesh Quality cell arrays to the output. Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TransferFields" label="Transfer Fields" command="SetTransferFields"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Carry every input point array to the output points (linear interpolation in the
+          containing input cell; integer arrays take the nearest vertex's value) and every cell
+          array to the output cells (value of the input cell containing the cell centroid),
+          names and types kept. Default on.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="RegionArrayName" label="Region Array Name"
         command="SetRegionArrayName" number_of_elements="1" default_values="RegionId"
         panel_visibility="advanced">
