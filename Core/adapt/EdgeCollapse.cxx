@@ -103,8 +103,9 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   std::sort(shellVerts.begin(), shellVerts.end());
   shellVerts.erase(std::unique(shellVerts.begin(), shellVerts.end()), shellVerts.end());
   // Link condition on vertices.
-  mesh.vertexNeighbours(a, nbA);
-  mesh.vertexNeighbours(b, nbB);
+  mesh.neighboursFromBall(a, ballA, nbA);
+  mesh.ball(b, ballB);
+  mesh.neighboursFromBall(b, ballB, nbB);
   std::vector<int> common;
   std::set_intersection(nbA.begin(), nbA.end(), nbB.begin(), nbB.end(), std::back_inserter(common));
   if (common != shellVerts)
@@ -134,7 +135,6 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   if (mesh.kind[a] != VertexKind::Interior)
   {
     // Link condition on the boundary surface.
-    mesh.ball(b, ballB);
     boundaryNeighbours(mesh, ballA, a, nbA);
     boundaryNeighbours(mesh, ballB, b, nbB);
     common.clear();

@@ -274,8 +274,12 @@ void MutableTetMesh::shellFrom(int start, int a, int b, std::vector<int>& out)
 
 void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
 {
-  std::vector<int>& b = scratchBall;
-  ball(v, b);
+  ball(v, scratchBall);
+  neighboursFromBall(v, scratchBall, out);
+}
+
+void MutableTetMesh::neighboursFromBall(int v, const std::vector<int>& b, std::vector<int>& out) const
+{
   out.clear();
   for (int t : b)
   {

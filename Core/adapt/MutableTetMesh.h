@@ -72,6 +72,8 @@ public:
   void shellFrom(int start, int a, int b, std::vector<int>& out);
   /// All unique edges (a < b), sorted.
   void edges(std::vector<std::array<int, 2>>& out) const;
+  /// Distinct vertices adjacent to v (sorted), from its already computed ball.
+  void neighboursFromBall(int v, const std::vector<int>& ballOfV, std::vector<int>& out) const;
   /// Distinct vertices adjacent to v (sorted).
   void vertexNeighbours(int v, std::vector<int>& out);
 

@@ -25,7 +25,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
-  mesh.vertexNeighbours(v, nbrs);
+  mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
   Vec3 target = Vec3::Zero();
   int count = 0;
@@ -48,7 +48,20 @@ bool smoothVertex(AdaptContext& ctx, int v)
     return false;
   }
   target /= count;
-  const int tag = kind == VertexKind::Surface ? ctx.surfaceTag(v) : -1;
+  int tag = -1;
+  if (kind == VertexKind::Surface)
+  {
+    for (int t : ballV)
+    {
+      for (int i = 0; i < 4 && tag < 0; ++i)
+      {
+        if (mesh.tets[t][i] != v && mesh.faceTag[t][i] >= 0)
+        {
+          tag = mesh.faceTag[t][i];
+        }
+      }
+    }
+  }
   for (double w : { 1.0, 0.5, 0.25 })
   {
     Vec3 p = x + w * (target - x);
