@@ -73,7 +73,8 @@ void fillGrid(const metricalign::GammaMesh& mesh, bool surfaceCells, vtkUnstruct
   refs->SetNumberOfTuples(static_cast<vtkIdType>(nt + nf + ne));
   vtkIdType cell = 0;
   vtkIdType at = 0;
-  auto add = [&](const int* ids, int n, int type, int ref) {
+  auto add = [&](const int* ids, int n, int type, int ref)
+  {
     offsets->SetValue(cell, at);
     for (int k = 0; k < n; ++k)
     {
@@ -239,7 +240,8 @@ int vtkGammaMeshReader::RequestData(
   if (solPath.empty())
   {
     const std::string stem = stemOf(this->FileName);
-    solPath = exists(stem + ".solb") ? stem + ".solb" : (exists(stem + ".sol") ? stem + ".sol" : "");
+    solPath =
+      exists(stem + ".solb") ? stem + ".solb" : (exists(stem + ".sol") ? stem + ".sol" : "");
     if (solPath.empty())
     {
       return 1;
@@ -267,8 +269,9 @@ void vtkGammaMeshReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "SolutionFileName: "
-     << (this->SolutionFileName ? this->SolutionFileName : "(auto)") << "\n";
+  os << indent
+     << "SolutionFileName: " << (this->SolutionFileName ? this->SolutionFileName : "(auto)")
+     << "\n";
   os << indent << "ReadSolution: " << this->ReadSolution << "\n";
   os << indent << "ReadSurfaceCells: " << this->ReadSurfaceCells << "\n";
 }

@@ -248,7 +248,7 @@ void vtkGammaMeshWriter::WriteData()
     {
       vtkErrorMacro(<< "The metric array '" << metricName << "' has "
                     << metric->GetNumberOfComponents() << " components (6 or 9 expected).");
-    this->SetErrorCode(vtkErrorCode::UserError);
+      this->SetErrorCode(vtkErrorCode::UserError);
       return;
     }
     arrays.push_back(metric);
@@ -258,8 +258,8 @@ void vtkGammaMeshWriter::WriteData()
   {
     vtkDataArray* array = pd->GetArray(a);
     const char* name = array ? array->GetName() : nullptr;
-    if (!array || (name && (metricName == name || std::string(kRef) == name ||
-                             std::string(kCorner) == name)))
+    if (!array ||
+      (name && (metricName == name || std::string(kRef) == name || std::string(kCorner) == name)))
     {
       continue;
     }

@@ -52,7 +52,13 @@ GammaInput::GammaInput(const char* data, std::size_t size)
 
 void GammaInput::fail(const std::string& message) const
 {
-  const std::string what = code_ == 0 ? std::string("header") : keywordName(code_);
+  std::string what = keywordName(code_);
+  if (code_ == 0)
+  {
+    what = !headerRead_    ? std::string("header")
+      : previousCode_ != 0 ? "after " + keywordName(previousCode_)
+                           : "file";
+  }
   throw GammaFormatError(what + ": " + message + " (" + place() + ")");
 }
 
@@ -107,6 +113,7 @@ void GammaInput::readHeader()
       fail("unsupported binary version " + std::to_string(version_) + " (expected 1 to 4)");
     }
     layout_ = binaryLayout(version_);
+    headerRead_ = true;
     return;
   }
   const std::string first(readToken());
@@ -123,6 +130,7 @@ void GammaInput::readHeader()
   }
   version_ = static_cast<int>(v);
   code_ = 0;
+  headerRead_ = true;
 }
 
 bool GammaInput::nextKeyword()
@@ -141,6 +149,7 @@ bool GammaInput::nextBinaryKeyword()
     finished_ = true;
     return false;
   }
+  previousCode_ = code_;
   code_ = 0;
   const std::size_t start = cursor_;
   const std::int32_t code = readInt32();
@@ -180,6 +189,7 @@ bool GammaInput::nextBinaryKeyword()
 
 bool GammaInput::nextTextKeyword()
 {
+  previousCode_ = code_;
   code_ = 0;
   skipSpace();
   if (cursor_ >= size_)
@@ -193,10 +203,9 @@ bool GammaInput::nextTextKeyword()
   if (code == 0)
   {
     cursor_ = start;
-    fail(looksNumeric(word)
-        ? "unexpected value '" + shortened(word) +
+    fail(looksNumeric(word) ? "unexpected value '" + shortened(word) +
           "' where a keyword was expected (a count smaller than the data?)"
-        : "unknown keyword '" + shortened(word) + "'");
+                            : "unknown keyword '" + shortened(word) + "'");
   }
   code_ = code;
   if (code_ == kEnd)

@@ -85,8 +85,10 @@ private:
   int version_ = 0;
   BinaryLayout layout_;
   int code_ = 0;
-  std::size_t keywordEnd_ = 0;  ///< binary: next-keyword position, or the file size
-  bool lastKeyword_ = false;    ///< binary: the current keyword had next position 0
+  int previousCode_ = 0; ///< the keyword before the current one, for messages
+  bool headerRead_ = false;
+  std::size_t keywordEnd_ = 0; ///< binary: next-keyword position, or the file size
+  bool lastKeyword_ = false;   ///< binary: the current keyword had next position 0
   bool finished_ = false;
 };
 

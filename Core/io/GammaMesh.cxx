@@ -259,7 +259,8 @@ std::string format(const GammaMesh& mesh, bool binary, int version)
 
 bool isGammaBinaryPath(const std::string& path)
 {
-  auto ends = [&path](const char* suffix) {
+  auto ends = [&path](const char* suffix)
+  {
     const std::string s(suffix);
     return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
   };
@@ -368,8 +369,8 @@ bool validateGammaMesh(const GammaMesh& mesh, std::string& error)
     checkList(mesh.ridges, mesh.edges.size(), "Ridges", "edge index", error);
 }
 
-bool formatGammaMesh(const GammaMesh& mesh, const GammaWriteOptions& options, std::string& bytes,
-  std::string& error)
+bool formatGammaMesh(
+  const GammaMesh& mesh, const GammaWriteOptions& options, std::string& bytes, std::string& error)
 {
   if (!validateGammaMesh(mesh, error))
   {

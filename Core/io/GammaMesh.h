@@ -70,8 +70,8 @@ bool validateGammaMesh(const GammaMesh& mesh, std::string& error);
 bool writeGammaMesh(const std::string& path, const GammaMesh& mesh,
   const GammaWriteOptions& options, std::string& error);
 /// The same into bytes in memory.
-bool formatGammaMesh(const GammaMesh& mesh, const GammaWriteOptions& options, std::string& bytes,
-  std::string& error);
+bool formatGammaMesh(
+  const GammaMesh& mesh, const GammaWriteOptions& options, std::string& bytes, std::string& error);
 
 /// Whole file into memory; false with `error` when it cannot be read.
 bool readGammaFileBytes(const std::string& path, std::string& bytes, std::string& error);

@@ -222,11 +222,13 @@ TEST(GammaMesh, BigEndianFileReads)
 {
   // Hand-built big-endian version 2 file: one vertex, End.
   std::string b;
-  auto be32 = [&b](std::uint32_t w) {
+  auto be32 = [&b](std::uint32_t w)
+  {
     for (int i = 3; i >= 0; --i)
       b.push_back(static_cast<char>((w >> (8 * i)) & 0xffu));
   };
-  auto be64 = [&b](double d) {
+  auto be64 = [&b](double d)
+  {
     std::uint64_t w;
     std::memcpy(&w, &d, 8);
     for (int i = 7; i >= 0; --i)
@@ -315,7 +317,8 @@ TEST(GammaMesh, BadKeywords)
 {
   std::string error;
   EXPECT_FALSE(parses("MeshVersionFormatted 2\nDimension 3\nTetrahedrra\n0\n", &error));
-  EXPECT_NE(error.find("unknown keyword 'Tetrahedrra'"), std::string::npos) << error;
+  EXPECT_NE(error.find("after Dimension: unknown keyword 'Tetrahedrra'"), std::string::npos)
+    << error;
   EXPECT_NE(error.find("line 3"), std::string::npos) << error;
   EXPECT_FALSE(parses("Dimension 3\nVertices 0\n", &error));
   EXPECT_NE(error.find("MeshVersionFormatted"), std::string::npos) << error;
@@ -325,8 +328,8 @@ TEST(GammaMesh, BadKeywords)
   EXPECT_FALSE(parses("MeshVersionFormatted 2\nVertices 0\n", &error));
   EXPECT_NE(error.find("before Dimension"), std::string::npos) << error;
   EXPECT_FALSE(parses("MeshVersionFormatted 2\n", &error));
-  EXPECT_FALSE(parses("MeshVersionFormatted 2\nDimension 3\nVertices 1\n0 0 0 1\nVertices 0\n",
-    &error));
+  EXPECT_FALSE(
+    parses("MeshVersionFormatted 2\nDimension 3\nVertices 1\n0 0 0 1\nVertices 0\n", &error));
   EXPECT_NE(error.find("twice"), std::string::npos) << error;
   EXPECT_FALSE(parses("", &error));
 
@@ -348,8 +351,8 @@ TEST(GammaMesh, WrongSizes)
                       "Tetrahedra 0\n",
     &error));
   EXPECT_NE(error.find("Vertices"), std::string::npos) << error;
-  EXPECT_FALSE(parses("MeshVersionFormatted 2\nDimension 3\nVertices 1\n0 0 0 1\n1 0 0 1\n",
-    &error));
+  EXPECT_FALSE(
+    parses("MeshVersionFormatted 2\nDimension 3\nVertices 1\n0 0 0 1\n1 0 0 1\n", &error));
   EXPECT_NE(error.find("where a keyword was expected"), std::string::npos) << error;
   // A line with a value missing.
   EXPECT_FALSE(parses(
@@ -420,8 +423,8 @@ TEST(GammaMesh, HugeCounts)
   EXPECT_NE(error.find("count 1000000000000"), std::string::npos) << error;
   EXPECT_FALSE(parses("MeshVersionFormatted 2\nDimension 3\nVertices -1\n", &error));
   EXPECT_NE(error.find("negative count"), std::string::npos) << error;
-  EXPECT_FALSE(parses(
-    "MeshVersionFormatted 2\nDimension 3\nVertices 99999999999999999999999\n", &error));
+  EXPECT_FALSE(
+    parses("MeshVersionFormatted 2\nDimension 3\nVertices 99999999999999999999999\n", &error));
   for (int version = 1; version <= 4; ++version)
   {
     std::string b = encode(bipyramid(), true, version);
@@ -471,7 +474,7 @@ TEST(GammaMesh, BadVertexIndicesInElements)
     GammaMesh mesh = bipyramid();
     std::string b = encode(mesh, true, version);
     const std::size_t intB = version >= 4 ? 8 : 4;
-    const std::size_t tetData = b.size() - (4 + (version >= 3 ? 8 : 4)) // End
+    const std::size_t tetData = b.size() - (4 + (version >= 3 ? 8 : 4))  // End
       - (4 + (version >= 3 ? 8 : 4) + (version >= 4 ? 8 : 4) + 3 * intB) // Ridges
       - (4 + (version >= 3 ? 8 : 4) + (version >= 4 ? 8 : 4) + intB)     // Corners
       - 2 * 5 * intB;
@@ -524,8 +527,7 @@ TEST(GammaSolution, TensorOrderConversion)
   EXPECT_EQ(sol.numVertices, 2u);
   EXPECT_EQ(sol.stride(), 7u);
   EXPECT_EQ(gammaSolutionOffset(sol, 1), 1u);
-  EXPECT_EQ(sol.values,
-    (std::vector<double>{ 5, 11, 22, 33, 12, 23, 13, -1, 1, 2, 3, 0, 0, 0 }));
+  EXPECT_EQ(sol.values, (std::vector<double>{ 5, 11, 22, 33, 12, 23, 13, -1, 1, 2, 3, 0, 0, 0 }));
   std::string bytes;
   ASSERT_TRUE(formatGammaSolution(sol, { false, 2 }, bytes, error)) << error;
   EXPECT_NE(bytes.find("5 11 12 22 13 23 33"), std::string::npos) << bytes;
@@ -578,9 +580,8 @@ TEST(GammaSolution, BadSolutions)
   const std::string head = "MeshVersionFormatted 2\nDimension 3\nSolAtVertices\n";
   GammaSolution sol;
   std::string error;
-  auto bad = [&](const std::string& text) {
-    return !parseGammaSolution(text.data(), text.size(), sol, error);
-  };
+  auto bad = [&](const std::string& text)
+  { return !parseGammaSolution(text.data(), text.size(), sol, error); };
   EXPECT_TRUE(bad(head + "1\n1 7\n0\n"));
   EXPECT_NE(error.find("solution type 7"), std::string::npos) << error;
   EXPECT_TRUE(bad(head + "1\n0\n"));

@@ -65,9 +65,8 @@ std::vector<std::string> seeds()
 std::string mutate(const std::string& seed, std::mt19937_64& rng)
 {
   std::string b = seed;
-  auto pick = [&rng](std::size_t n) {
-    return n == 0 ? std::size_t(0) : static_cast<std::size_t>(rng() % n);
-  };
+  auto pick = [&rng](std::size_t n)
+  { return n == 0 ? std::size_t(0) : static_cast<std::size_t>(rng() % n); };
   const int rounds = 1 + static_cast<int>(rng() % 3);
   for (int r = 0; r < rounds; ++r)
   {
