@@ -50,9 +50,14 @@ GammaInput::GammaInput(const char* data, std::size_t size)
   }
 }
 
+std::string GammaInput::name() const
+{
+  return code_ == kNamedKeyword ? word_ : keywordName(code_);
+}
+
 void GammaInput::fail(const std::string& message) const
 {
-  std::string what = keywordName(code_);
+  std::string what = name();
   if (code_ == 0)
   {
     what = !headerRead_    ? std::string("header")
@@ -150,6 +155,7 @@ bool GammaInput::nextBinaryKeyword()
     return false;
   }
   previousCode_ = code_;
+  previousName_ = name();
   code_ = 0;
   const std::size_t start = cursor_;
   const std::int32_t code = readInt32();
@@ -190,6 +196,7 @@ bool GammaInput::nextBinaryKeyword()
 bool GammaInput::nextTextKeyword()
 {
   previousCode_ = code_;
+  previousName_ = name();
   code_ = 0;
   skipSpace();
   if (cursor_ >= size_)
@@ -208,6 +215,7 @@ bool GammaInput::nextTextKeyword()
                             : "unknown keyword '" + shortened(word) + "'");
   }
   code_ = code;
+  word_ = std::string(word);
   if (code_ == kEnd)
   {
     finished_ = true;

@@ -43,7 +43,7 @@ public:
   /// Moves to the next keyword; false at "End" (or, in ASCII, at the end of the file).
   bool nextKeyword();
   int code() const { return code_; }
-  std::string name() const { return keywordName(code_); }
+  std::string name() const;
 
   /// The line count of the current keyword, checked against the bytes left for lines of
   /// `intsPerLine` integers and `realsPerLine` reals.
@@ -85,7 +85,9 @@ private:
   int version_ = 0;
   BinaryLayout layout_;
   int code_ = 0;
-  int previousCode_ = 0; ///< the keyword before the current one, for messages
+  std::string word_; ///< ASCII: the current keyword as written
+  int previousCode_ = 0;
+  std::string previousName_; ///< the keyword before the current one, for messages
   bool headerRead_ = false;
   std::size_t keywordEnd_ = 0; ///< binary: next-keyword position, or the file size
   bool lastKeyword_ = false;   ///< binary: the current keyword had next position 0

@@ -33,6 +33,12 @@ constexpr const char* kNames[] = { "", "MeshVersionFormatted", "", "Dimension", 
   "PyramidsP3", "PyramidsP4", "PrismsP3" };
 constexpr std::size_t kNameCount = sizeof(kNames) / sizeof(kNames[0]);
 
+// Later GMF keywords, recognised by name so that ASCII files holding them are skipped over.
+constexpr const char* kLaterNames[] = { "PrismsP4", "BezierBasis", "ByteFlow",
+  "FloatingPointPrecision", "ReferenceStrings" };
+constexpr const char* kLaterPrefixes[] = { "HOSolAt" };
+constexpr const char* kLaterSuffixes[] = { "Ordering", "NodesPositions", "ReferenceElement" };
+
 bool equalNoCase(std::string_view a, const char* b)
 {
   std::size_t i = 0;
@@ -64,6 +70,29 @@ int keywordCode(std::string_view word)
     if (kNames[code][0] != '\0' && equalNoCase(word, kNames[code]))
     {
       return static_cast<int>(code);
+    }
+  }
+  for (const char* name : kLaterNames)
+  {
+    if (equalNoCase(word, name))
+    {
+      return kNamedKeyword;
+    }
+  }
+  for (const char* prefix : kLaterPrefixes)
+  {
+    const std::size_t n = std::char_traits<char>::length(prefix);
+    if (word.size() > n && equalNoCase(word.substr(0, n), prefix))
+    {
+      return kNamedKeyword;
+    }
+  }
+  for (const char* suffix : kLaterSuffixes)
+  {
+    const std::size_t n = std::char_traits<char>::length(suffix);
+    if (word.size() > n && equalNoCase(word.substr(word.size() - n), suffix))
+    {
+      return kNamedKeyword;
     }
   }
   return 0;

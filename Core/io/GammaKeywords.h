@@ -36,13 +36,18 @@ enum KeywordCode : int
   kSolAtVertices = 62
 };
 
+/// keywordCode() of a GMF keyword name known here without its code (newer libMeshb keywords such
+/// as ReferenceStrings or the high-order ones); only ASCII files name keywords.
+constexpr int kNamedKeyword = 1000;
+
 /// Largest binary keyword code accepted (and skipped when unknown); larger codes are corrupt.
 constexpr int kMaxKeywordCode = 255;
 
 /// Name of a keyword code ("Tetrahedra"), or "keyword <code>" when the code has no name.
 std::string keywordName(int code);
 
-/// Code of a keyword name (case-insensitive), or 0 when the word is not a GMF keyword.
+/// Code of a keyword name (case-insensitive), kNamedKeyword for a GMF name known without its
+/// code, or 0 when the word is not a GMF keyword.
 int keywordCode(std::string_view word);
 
 /// Word sizes of a binary file of the given version (1..4).

@@ -601,3 +601,19 @@ TEST(GammaSolution, BadSolutions)
   std::string bytes;
   EXPECT_FALSE(formatGammaSolution(wrong, { true, 2 }, bytes, error));
 }
+
+TEST(GammaSolution, LaterLibMeshbKeywordsAreSkipped)
+{
+  // Newer libMeshb writers append keywords such as ReferenceStrings (with words in its data).
+  const std::string text = "MeshVersionFormatted 2\n\nDimension 3\n\nSolAtVertices\n2\n3 1 2 1\n"
+                           "\n1 2 3 4 5\n6 7 8 9 10\n\nReferenceStrings\n2\n62 1 pressure\n"
+                           "62 2 velocity\nTetrahedraP2Ordering\n1\n0 0 0 1\nEnd\n";
+  GammaSolution sol;
+  std::string error;
+  GammaFileInfo info;
+  ASSERT_TRUE(parseGammaSolution(text.data(), text.size(), sol, error, &info)) << error;
+  EXPECT_EQ(sol.types, (std::vector<int>{ 1, 2, 1 }));
+  EXPECT_EQ(sol.values, (std::vector<double>{ 1, 2, 3, 4, 5, 6, 7, 8, 9, 10 }));
+  EXPECT_EQ(
+    info.skippedKeywords, (std::vector<std::string>{ "ReferenceStrings", "TetrahedraP2Ordering" }));
+}
