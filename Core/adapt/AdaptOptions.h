@@ -42,8 +42,9 @@ struct AdaptOptions
   /// Weight (fraction of spacing^2) of alternate lattice points in the power cavity test of
   /// orthogonal placement: > 0 splits lattice cells into 4 right-corner tets + 1 regular tet.
   double orthogonalWeight = 0.1;
-  /// Surface flips (boundary edge swaps within planar patches) during optimisation.
-  bool surfaceFlips = false;
+  /// Surface flips (boundary edge swaps within planar patches, faces coplanar within 2 deg)
+  /// during optimisation.
+  bool surfaceFlips = true;
   /// Hard cap on vertices created, relative to the predicted count (no runaway).
   double vertexCapFactor = 8.0;
 };
