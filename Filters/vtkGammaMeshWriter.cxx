@@ -93,6 +93,13 @@ std::string toGammaMesh(vtkUnstructuredGrid* grid, metricalign::GammaMesh& mesh)
     grid->GetCellPoints(c, ids);
     const auto id = [&ids](int k) { return static_cast<int>(ids->GetId(k)); };
     const int ref = toRef(cellRefs, c);
+    const vtkIdType expected = type == VTK_TETRA ? 4 : type == VTK_TRIANGLE ? 3 : 2;
+    if ((type == VTK_TETRA || type == VTK_TRIANGLE || type == VTK_LINE) &&
+      ids->GetNumberOfIds() != expected)
+    {
+      return "cell " + std::to_string(c) + " has " + std::to_string(ids->GetNumberOfIds()) +
+        " points for its type";
+    }
     if (type == VTK_TETRA)
     {
       mesh.tets.push_back({ { id(0), id(1), id(2), id(3) } });
