@@ -40,7 +40,8 @@ std::vector<double> sourcePointValues(
   const int nc = a->GetNumberOfComponents();
   const std::size_t n = cells.mesh.points.size();
   std::vector<double> v(n * static_cast<std::size_t>(nc), 0.0);
-  const vtkIdType np = std::min<vtkIdType>(a->GetNumberOfTuples(), static_cast<vtkIdType>(cells.numInputPoints));
+  const vtkIdType np =
+    std::min<vtkIdType>(a->GetNumberOfTuples(), static_cast<vtkIdType>(cells.numInputPoints));
   for (vtkIdType i = 0; i < np; ++i)
   {
     a->GetTuple(i, v.data() + static_cast<std::size_t>(i) * nc);
@@ -140,15 +141,17 @@ void addArray(vtkDataSetAttributes* from, vtkDataSetAttributes* target, vtkDataA
 } // namespace
 
 FieldTransferReport transferFields(vtkUnstructuredGrid* source, const TetrahedralizeResult& cells,
-  const BackgroundMesh& sourceMesh, vtkUnstructuredGrid* target, const FieldTransferOptions& options,
-  ProgressObserver* progress)
+  const BackgroundMesh& sourceMesh, vtkUnstructuredGrid* target,
+  const FieldTransferOptions& options, ProgressObserver* progress)
 {
   FieldTransferReport report;
-  const std::vector<Vec3> points = target->GetPoints() ? toCorePoints(target->GetPoints()) : std::vector<Vec3>{};
+  const std::vector<Vec3> points =
+    target->GetPoints() ? toCorePoints(target->GetPoints()) : std::vector<Vec3>{};
   const std::vector<Vec3> centroids =
     source->GetCellData()->GetNumberOfArrays() > 0 ? cellCentroids(target) : std::vector<Vec3>{};
   const TransferMap map = buildTransferMap(sourceMesh,
-    source->GetPointData()->GetNumberOfArrays() > 0 ? points : std::vector<Vec3>{}, centroids, progress);
+    source->GetPointData()->GetNumberOfArrays() > 0 ? points : std::vector<Vec3>{}, centroids,
+    progress);
   report.outsidePoints = map.outsidePoints;
   report.maxDistance = map.maxDistance;
 
@@ -156,7 +159,8 @@ FieldTransferReport transferFields(vtkUnstructuredGrid* source, const Tetrahedra
   for (int k = 0; k < spd->GetNumberOfArrays(); ++k)
   {
     vtkDataArray* a = spd->GetArray(k);
-    if (!a || skipped(a->GetName(), options) || a->GetNumberOfTuples() < source->GetNumberOfPoints())
+    if (!a || skipped(a->GetName(), options) ||
+      a->GetNumberOfTuples() < source->GetNumberOfPoints())
     {
       continue;
     }
@@ -168,7 +172,8 @@ FieldTransferReport transferFields(vtkUnstructuredGrid* source, const Tetrahedra
       for (std::size_t i = 0; i < points.size(); ++i)
       {
         const auto& w = map.pointWeights[i];
-        const auto best = static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
+        const auto best =
+          static_cast<std::size_t>(std::max_element(w.begin(), w.end()) - w.begin());
         const auto v = static_cast<std::size_t>(map.pointVertices[i][best]);
         std::copy(in.begin() + v * nc, in.begin() + (v + 1) * nc, out.begin() + i * nc);
       }

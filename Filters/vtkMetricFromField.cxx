@@ -86,8 +86,8 @@ bool fieldValues(vtkDataArray* a, int component, std::vector<double>& values, st
 }
 
 /// Values at the Steiner points: the mean over the vertices of their cell.
-void extendToSteinerPoints(vtkUnstructuredGrid* input, const TetrahedralizeResult& cells,
-  std::vector<double>& values)
+void extendToSteinerPoints(
+  vtkUnstructuredGrid* input, const TetrahedralizeResult& cells, std::vector<double>& values)
 {
   values.resize(cells.mesh.points.size(), 0.0);
   for (std::size_t k = 0; k < cells.steinerPointCells.size(); ++k)
@@ -154,8 +154,9 @@ int vtkMetricFromField::RequestData(
     int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
     vtkDataArray* selected = this->GetInputArrayToProcess(0, input, association);
     vtkInformation* info = this->GetInputArrayInformation(0);
-    const char* selectedName =
-      info && info->Has(vtkDataObject::FIELD_NAME()) ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+    const char* selectedName = info && info->Has(vtkDataObject::FIELD_NAME())
+      ? info->Get(vtkDataObject::FIELD_NAME())
+      : nullptr;
     if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
     {
       vtkErrorMacro("The field '" << selected->GetName()
@@ -260,7 +261,8 @@ int vtkMetricFromField::RequestData(
     options.allowLarge = this->AllowLargeOutput;
     if (this->TargetMode == TARGET_VERTICES && !(this->TargetVertices > 0))
     {
-      vtkErrorMacro("The target vertex count must be positive (got " << this->TargetVertices << ").");
+      vtkErrorMacro(
+        "The target vertex count must be positive (got " << this->TargetVertices << ").");
       return 0;
     }
     ProgressRange range(progress, 0.7, 1.0);
@@ -309,7 +311,8 @@ void vtkMetricFromField::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Component: " << this->Component << "\n";
-  os << indent << "AdditionalFields: " << (this->AdditionalFields ? this->AdditionalFields : "") << "\n";
+  os << indent << "AdditionalFields: " << (this->AdditionalFields ? this->AdditionalFields : "")
+     << "\n";
   os << indent << "TargetMode: " << this->TargetMode << "\n";
   os << indent << "TargetComplexity: " << this->TargetComplexity << "\n";
   os << indent << "TargetVertices: " << this->TargetVertices << "\n";

@@ -49,7 +49,8 @@ int vtkMetricTransferFields::RequestData(
   {
     return 1;
   }
-  // ShallowCopy gives the output its own attribute containers: adding arrays leaves the input alone.
+  // ShallowCopy gives the output its own attribute containers: adding arrays leaves the input
+  // alone.
   metricalign::FieldTransferOptions options;
   options.overwrite = true;
   metricalign::FieldTransferReport report;

@@ -66,7 +66,8 @@ void growRing(const PointAdjacency& adj, int v, std::vector<int>& ring, std::vec
   }
   for (int i : front)
   {
-    for (int k = adj.offsets[static_cast<std::size_t>(i)]; k < adj.offsets[static_cast<std::size_t>(i) + 1]; ++k)
+    for (int k = adj.offsets[static_cast<std::size_t>(i)];
+         k < adj.offsets[static_cast<std::size_t>(i) + 1]; ++k)
     {
       scratch.push_back(adj.ids[static_cast<std::size_t>(k)]);
     }
@@ -84,7 +85,8 @@ void growRing(const PointAdjacency& adj, int v, std::vector<int>& ring, std::vec
   ring.insert(ring.end(), front.begin(), front.end());
   const std::size_t old = sorted.size();
   sorted.insert(sorted.end(), front.begin(), front.end());
-  std::inplace_merge(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(old), sorted.end());
+  std::inplace_merge(
+    sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(old), sorted.end());
 }
 
 /// Weighted scaled quadratic fit at v over `ring`; false when rank-deficient or worse
@@ -154,7 +156,8 @@ HessianRecoveryResult recoverHessians(const TetMesh& mesh, const double* values,
 {
   HessianRecoveryResult result;
   const std::size_t n = mesh.points.size();
-  auto fail = [&result](const std::string& message) {
+  auto fail = [&result](const std::string& message)
+  {
     result.ok = false;
     result.message = message;
     result.hessians.clear();
@@ -162,7 +165,8 @@ HessianRecoveryResult recoverHessians(const TetMesh& mesh, const double* values,
   };
   if (n < 4 || mesh.tets.empty())
   {
-    return fail("Hessian recovery needs a 3D mesh with at least 4 points and one tetrahedron (got " +
+    return fail(
+      "Hessian recovery needs a 3D mesh with at least 4 points and one tetrahedron (got " +
       std::to_string(n) + " points, " + std::to_string(mesh.tets.size()) + " tetrahedra)");
   }
   for (std::size_t i = 0; i < n; ++i)
@@ -201,8 +205,8 @@ HessianRecoveryResult recoverHessians(const TetMesh& mesh, const double* values,
   std::vector<char> outcome(n, kFailed);
   const int degree = options.degree >= 3 ? 3 : 2;
   const int unknowns = degree == 3 ? 19 : 9;
-  const int minNeighbours = options.minNeighbours > 0 ? std::max(options.minNeighbours, unknowns)
-                                                      : (degree == 3 ? 30 : 12);
+  const int minNeighbours =
+    options.minNeighbours > 0 ? std::max(options.minNeighbours, unknowns) : (degree == 3 ? 30 : 12);
   const int maxRings = std::max(options.maxRings, 1);
   NullProgress none;
   const ChunkedStage stage{ progress ? *progress : static_cast<ProgressObserver&>(none), 0.0, 1.0,
@@ -210,48 +214,50 @@ HessianRecoveryResult recoverHessians(const TetMesh& mesh, const double* values,
   const int threads = options.threads > 0
     ? options.threads
     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  parallelChunks(n, 1024, threads, stage, [&](std::size_t first, std::size_t last) {
-    std::vector<int> ring, front, sorted, scratch;
-    FitMatrix a;
-    Eigen::VectorXd b;
-    for (std::size_t v = first; v < last; ++v)
+  parallelChunks(n, 1024, threads, stage,
+    [&](std::size_t first, std::size_t last)
     {
-      const int vi = static_cast<int>(v);
-      if (adj.offsets[v] == adj.offsets[v + 1])
+      std::vector<int> ring, front, sorted, scratch;
+      FitMatrix a;
+      Eigen::VectorXd b;
+      for (std::size_t v = first; v < last; ++v)
       {
-        outcome[v] = kIsolated;
-        continue;
-      }
-      ring.clear();
-      bool done = false;
-      int rings = 1;
-      for (; rings <= maxRings && !done; ++rings)
-      {
-        growRing(adj, vi, ring, front, sorted, scratch);
-        const bool exhausted = front.empty();
-        if (static_cast<int>(ring.size()) < minNeighbours && rings < maxRings && !exhausted)
+        const int vi = static_cast<int>(v);
+        if (adj.offsets[v] == adj.offsets[v + 1])
         {
+          outcome[v] = kIsolated;
           continue;
         }
-        done = fitPolynomial(
-          mesh, values, vi, ring, degree, options.maxCondition, a, b, result.hessians[v]);
-        if (done)
+        ring.clear();
+        bool done = false;
+        int rings = 1;
+        for (; rings <= maxRings && !done; ++rings)
         {
-          outcome[v] = rings > 1 ? kGrown : kFirstRing;
+          growRing(adj, vi, ring, front, sorted, scratch);
+          const bool exhausted = front.empty();
+          if (static_cast<int>(ring.size()) < minNeighbours && rings < maxRings && !exhausted)
+          {
+            continue;
+          }
+          done = fitPolynomial(
+            mesh, values, vi, ring, degree, options.maxCondition, a, b, result.hessians[v]);
+          if (done)
+          {
+            outcome[v] = rings > 1 ? kGrown : kFirstRing;
+          }
+          if (exhausted)
+          {
+            break; // the connected component is exhausted
+          }
         }
-        if (exhausted)
+        if (!done && degree == 3 &&
+          fitPolynomial(mesh, values, vi, ring, 2, options.maxCondition, a, b, result.hessians[v]))
         {
-          break; // the connected component is exhausted
+          // Too few or too flat neighbours for a cubic: a quadratic may still be determined.
+          outcome[v] = kFallback;
         }
       }
-      if (!done && degree == 3 &&
-        fitPolynomial(mesh, values, vi, ring, 2, options.maxCondition, a, b, result.hessians[v]))
-      {
-        // Too few or too flat neighbours for a cubic: a quadratic may still be determined.
-        outcome[v] = kFallback;
-      }
-    }
-  });
+    });
   std::vector<char> recovered(n, 0);
   for (std::size_t v = 0; v < n; ++v)
   {

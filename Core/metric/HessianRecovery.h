@@ -59,11 +59,11 @@ struct HessianRecoveryOptions
 struct HessianRecoveryResult
 {
   bool ok = true;
-  std::string message;                 ///< the error when !ok (names the point)
-  std::vector<SymmetricTensor> hessians; ///< one per mesh point
-  std::size_t grownPoints = 0;         ///< points that needed more than the 1-ring
-  std::size_t degeneratePoints = 0;    ///< points no neighbourhood could fit (see file comment)
-  std::size_t isolatedPoints = 0;      ///< points in no tet (Hessian 0)
+  std::string message;                     ///< the error when !ok (names the point)
+  std::vector<SymmetricTensor> hessians;   ///< one per mesh point
+  std::size_t grownPoints = 0;             ///< points that needed more than the 1-ring
+  std::size_t degeneratePoints = 0;        ///< points no neighbourhood could fit (see file comment)
+  std::size_t isolatedPoints = 0;          ///< points in no tet (Hessian 0)
   std::size_t quadraticFallbackPoints = 0; ///< cubic fit impossible, quadratic used
 };
 

@@ -55,7 +55,8 @@ struct FloorCounts
 };
 
 /// Eigenvalues of D det(|H|)^-a |H| with the floor by h_max (see the header).
-Vec3 lpEigenvalues(const Vec3& mu, double logD, double a, double eMin, double noise, FloorCounts& counts)
+Vec3 lpEigenvalues(
+  const Vec3& mu, double logD, double a, double eMin, double noise, FloorCounts& counts)
 {
   bool inF[3];
   int nF = 0;
@@ -234,7 +235,8 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
 {
   MultiscaleResult result;
   result.targetComplexity = options.targetComplexity;
-  auto fail = [&result](const std::string& message) {
+  auto fail = [&result](const std::string& message)
+  {
     result.ok = false;
     result.reached = false;
     result.message = message;
@@ -264,16 +266,19 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
   const double target = options.targetComplexity;
   if (!(target > 0.0) || !std::isfinite(target))
   {
-    return fail("the target complexity must be a positive number (got " + formatNumber(target) + ")");
+    return fail(
+      "the target complexity must be a positive number (got " + formatNumber(target) + ")");
   }
   if (kTetsPerComplexity * target > options.maxPredictedTets && !options.allowLarge)
   {
     return fail("the target complexity " + formatNumber(target) + " predicts about " +
       formatNumber(kVerticesPerComplexity * target) + " vertices (" +
       formatNumber(kTetsPerComplexity * target) + " tetrahedra), more than the limit of " +
-      formatNumber(options.maxPredictedTets) + " tetrahedra; lower the target or allow large output");
+      formatNumber(options.maxPredictedTets) +
+      " tetrahedra; lower the target or allow large output");
   }
-  if (options.hMin < 0.0 || options.hMax < 0.0 || !(options.hMin <= options.hMax || options.hMax == 0.0))
+  if (options.hMin < 0.0 || options.hMax < 0.0 ||
+    !(options.hMin <= options.hMax || options.hMax == 0.0))
   {
     return fail("need 0 <= h_min <= h_max (got h_min " + formatNumber(options.hMin) + ", h_max " +
       formatNumber(options.hMax) + ")");
@@ -284,7 +289,8 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
   }
   if (options.gradation != 0.0 && !(options.gradation > 1.0 && std::isfinite(options.gradation)))
   {
-    return fail("the gradation must be > 1 or 0 for none (got " + formatNumber(options.gradation) + ")");
+    return fail(
+      "the gradation must be > 1 or 0 for none (got " + formatNumber(options.gradation) + ")");
   }
 
   Problem problem{ mesh, {}, {}, 1.0 / (2.0 * options.p + 3.0), 0.0, {}, options.gradation };
@@ -349,7 +355,8 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
       largest = std::max(largest, f.eigen[i].mu.maxCoeff());
     }
     const double range = k < fieldRanges.size() ? fieldRanges[k] : -1.0;
-    const bool flat = !(largest > 0.0) || (range >= 0.0 && largest * diagonal * diagonal <= 1e-8 * range);
+    const bool flat =
+      !(largest > 0.0) || (range >= 0.0 && largest * diagonal * diagonal <= 1e-8 * range);
     if (flat)
     {
       ++result.flatFields;
@@ -373,9 +380,9 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
     result.predictedVertices = kVerticesPerComplexity * result.complexity;
     result.reached = std::abs(result.complexity / target - 1.0) <= 0.02;
     std::ostringstream os;
-    os << "the Hessian is zero everywhere (constant or linear field" << (hessians.size() > 1 ? "s" : "")
-       << "): the metric is uniform with size " << formatNumber(h)
-       << (autoHMax ? " (chosen to meet the target complexity)" : " (h_max)");
+    os << "the Hessian is zero everywhere (constant or linear field"
+       << (hessians.size() > 1 ? "s" : "") << "): the metric is uniform with size "
+       << formatNumber(h) << (autoHMax ? " (chosen to meet the target complexity)" : " (h_max)");
     if (!result.reached)
     {
       os << "; complexity " << formatNumber(result.complexity) << " instead of the target "
@@ -442,7 +449,8 @@ MultiscaleResult computeMultiscaleMetric(const TetMesh& mesh,
     }
     else if (target > cMax)
     {
-      os << " (h_min = " << formatNumber(options.hMin) << " gives at most " << formatNumber(cMax) << ")";
+      os << " (h_min = " << formatNumber(options.hMin) << " gives at most " << formatNumber(cMax)
+         << ")";
     }
     os << ": achieved " << formatNumber(result.complexity);
   }

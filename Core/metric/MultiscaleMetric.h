@@ -49,13 +49,13 @@ constexpr double kTetsPerComplexity = 8.485281374238570;
 
 struct MultiscaleOptions
 {
-  double p = 2.0;                  ///< Lp norm, in [1, 1e3] (large p tends to L-infinity)
-  double targetComplexity = 1000;  ///< > 0
-  double hMin = 0.0;               ///< smallest size (0: none)
-  double hMax = 0.0;               ///< largest size (0: automatic, the bounding-box diagonal)
-  double maxAnisotropy = 0.0;      ///< largest size ratio (0: none), else >= 1
-  double gradation = 0.0;          ///< beta > 1 for gradation, 0: none
-  double tolerance = 1e-3;         ///< relative complexity tolerance of the iteration
+  double p = 2.0;                 ///< Lp norm, in [1, 1e3] (large p tends to L-infinity)
+  double targetComplexity = 1000; ///< > 0
+  double hMin = 0.0;              ///< smallest size (0: none)
+  double hMax = 0.0;              ///< largest size (0: automatic, the bounding-box diagonal)
+  double maxAnisotropy = 0.0;     ///< largest size ratio (0: none), else >= 1
+  double gradation = 0.0;         ///< beta > 1 for gradation, 0: none
+  double tolerance = 1e-3;        ///< relative complexity tolerance of the iteration
   int maxIterations = 100;
   /// Refuse targets whose predicted tet count kTetsPerComplexity * C exceeds this...
   double maxPredictedTets = 1e8;
@@ -64,19 +64,19 @@ struct MultiscaleOptions
 
 struct MultiscaleResult
 {
-  bool ok = true;          ///< false on invalid options or input (metrics empty, see message)
-  bool reached = true;     ///< complexity within tolerance of the target
-  std::string message;     ///< error, or notes (zero Hessian, unreachable target)
+  bool ok = true;      ///< false on invalid options or input (metrics empty, see message)
+  bool reached = true; ///< complexity within tolerance of the target
+  std::string message; ///< error, or notes (zero Hessian, unreachable target)
   std::vector<Metric> metrics;
-  double complexity = 0.0;       ///< achieved C
+  double complexity = 0.0; ///< achieved C
   double targetComplexity = 0.0;
   double predictedVertices = 0.0; ///< kVerticesPerComplexity * C
   double scale = 0.0;             ///< final D
   double hMaxUsed = 0.0;          ///< the h_max applied (automatic value when 0 was given)
   int iterations = 0;
-  std::size_t flooredPoints = 0;  ///< (point, field) pairs with an eigenvalue floored by h_max
+  std::size_t flooredPoints = 0;     ///< (point, field) pairs with an eigenvalue floored by h_max
   std::size_t zeroHessianPoints = 0; ///< (point, field) pairs with a zero Hessian (size h_max)
-  std::size_t flatFields = 0;     ///< fields whose Hessian is zero everywhere (ignored)
+  std::size_t flatFields = 0;        ///< fields whose Hessian is zero everywhere (ignored)
 };
 
 /// Complexity of a metric field given at the points: sum_t |V_t| mean_i sqrt(det M_i).

@@ -69,7 +69,8 @@ TransferMap buildTransferMap(const BackgroundMesh& source, const std::vector<Vec
   }
   const std::size_t stride = 65536;
   std::size_t done = 0;
-  auto tick = [&]() {
+  auto tick = [&]()
+  {
     if (progress && ++done % stride == 0)
     {
       progress->progress(static_cast<double>(done) / static_cast<double>(total), "field transfer");

@@ -29,10 +29,10 @@ struct TransferMap
 {
   std::vector<std::array<int, 4>> pointVertices;   ///< source point ids per target point
   std::vector<std::array<double, 4>> pointWeights; ///< their barycentric weights (sum 1)
-  std::vector<int> cellTets;       ///< source tet of each target cell centroid (-1: empty source)
-  std::size_t outsidePoints = 0;   ///< target points farther than the snap tolerance
-  std::size_t outsideCells = 0;    ///< target centroids farther than the snap tolerance
-  double maxDistance = 0.0;        ///< largest distance of a target point to the source
+  std::vector<int> cellTets;     ///< source tet of each target cell centroid (-1: empty source)
+  std::size_t outsidePoints = 0; ///< target points farther than the snap tolerance
+  std::size_t outsideCells = 0;  ///< target centroids farther than the snap tolerance
+  double maxDistance = 0.0;      ///< largest distance of a target point to the source
 };
 
 /// Locates the target points and cell centroids in the source. Throws AbortedError when the
@@ -42,8 +42,7 @@ TransferMap buildTransferMap(const BackgroundMesh& source, const std::vector<Vec
 
 /// out[i * components + c] = sum_k w_ik in[v_ik * components + c] for every target point i.
 /// `out` holds targetPoints.size() * components doubles.
-void transferPointArray(
-  const TransferMap& map, const double* in, int components, double* out);
+void transferPointArray(const TransferMap& map, const double* in, int components, double* out);
 
 /// out[i * components + c] = in[s_i * components + c] with s_i = tetToCell[cellTets[i]] (or
 /// cellTets[i] when tetToCell is nullptr); 0 where no source tet was found.

@@ -48,7 +48,8 @@ inline TetMesh kuhnBox(int n, double perturbation = 0.0, double length = 1.0, un
     {
       for (int i = 0; i < n; ++i)
       {
-        auto corner = [&](int b) { return id(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1)); };
+        auto corner = [&](int b)
+        { return id(i + (b & 1), j + ((b >> 1) & 1), k + ((b >> 2) & 1)); };
         for (const auto& path : paths)
         {
           std::array<int, 4> tet{ { corner(0), corner(path[0]), corner(path[1]), corner(7) } };

@@ -1,7 +1,7 @@
 // Field transfer: exact for linear fields (inside and on the boundary), nearest boundary value
 // outside, cell values by centroid, Morton order is a permutation.
-#include "transfer/FieldTransfer.h"
 #include "test_field_meshes.h"
+#include "transfer/FieldTransfer.h"
 
 #include <gtest/gtest.h>
 
@@ -36,7 +36,8 @@ std::vector<Vec3> centroids(const TetMesh& mesh)
   std::vector<Vec3> c;
   for (const auto& t : mesh.tets)
   {
-    c.push_back(0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]));
+    c.push_back(
+      0.25 * (mesh.points[t[0]] + mesh.points[t[1]] + mesh.points[t[2]] + mesh.points[t[3]]));
   }
   return c;
 }
@@ -66,7 +67,8 @@ TEST(FieldTransfer, ExactForLinearFields)
   {
     err = std::max(err, std::abs(out[i] - expected[i]));
   }
-  std::printf("[ figures ] linear transfer max error %.3g over %zu points\n", err, target.points.size());
+  std::printf(
+    "[ figures ] linear transfer max error %.3g over %zu points\n", err, target.points.size());
   EXPECT_LT(err, 1e-12);
 }
 
@@ -130,7 +132,8 @@ TEST(FieldTransfer, CellValuesByCentroid)
   for (std::size_t t = 0; t < fine.tets.size(); ++t)
   {
     const Vec3 c = fineCentroids[t] * 4.0;
-    const int cube = (static_cast<int>(c.z()) * 4 + static_cast<int>(c.y())) * 4 + static_cast<int>(c.x());
+    const int cube =
+      (static_cast<int>(c.z()) * 4 + static_cast<int>(c.y())) * 4 + static_cast<int>(c.x());
     EXPECT_EQ(cells[2 * t], 10.0 * cube);
     EXPECT_EQ(cells[2 * t + 1], -10.0 * cube);
   }

@@ -30,7 +30,10 @@ struct Quadratic
 };
 
 /// f = sin(2x) cos(3y) exp(z), its Hessian in closed form.
-double smooth(const Vec3& p) { return std::sin(2 * p.x()) * std::cos(3 * p.y()) * std::exp(p.z()); }
+double smooth(const Vec3& p)
+{
+  return std::sin(2 * p.x()) * std::cos(3 * p.y()) * std::exp(p.z());
+}
 Mat3 smoothHessian(const Vec3& p)
 {
   const double s = std::sin(2 * p.x()), c = std::cos(2 * p.x());
@@ -169,8 +172,10 @@ TEST(HessianRecovery, ConvergenceOrderOnSmoothField)
           rateMax = std::log2(prevMax / e.first);
           rateRms = std::log2(prevRms / e.second);
         }
-        std::printf("[ figures ] degree %d, %s, n=%2d: interior max %.4g rms %.4g (rates %.2f %.2f)\n",
-          degree, perturbation > 0 ? "perturbed" : "uniform  ", n, e.first, e.second, rateMax, rateRms);
+        std::printf(
+          "[ figures ] degree %d, %s, n=%2d: interior max %.4g rms %.4g (rates %.2f %.2f)\n",
+          degree, perturbation > 0 ? "perturbed" : "uniform  ", n, e.first, e.second, rateMax,
+          rateRms);
         prevMax = e.first;
         prevRms = e.second;
       }
@@ -225,7 +230,8 @@ TEST(HessianRecovery, DegenerateNeighbourhoodsBorrowFromNeighbours)
   mesh.points.push_back(Vec3(-0.1, 0, 0));
   mesh.points.push_back(Vec3(-0.1, 0.1, 0));
   mesh.points.push_back(Vec3(-0.1, 0, 0.1));
-  mesh.tets.push_back({ { 0, static_cast<int>(n), static_cast<int>(n + 2), static_cast<int>(n + 1) } });
+  mesh.tets.push_back(
+    { { 0, static_cast<int>(n), static_cast<int>(n + 2), static_cast<int>(n + 1) } });
   std::vector<double> values;
   const Quadratic f;
   for (const Vec3& p : mesh.points)

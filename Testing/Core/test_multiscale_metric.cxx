@@ -59,10 +59,12 @@ TEST(MultiscaleMetric, QuadraticFieldGivesTheClosedFormMetric)
   double err = 0.0;
   for (const Metric& m : r.metrics)
   {
-    err = std::max(err, (m.matrix() - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
+    err =
+      std::max(err, (m.matrix() - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff());
   }
-  std::printf("[ figures ] quadratic -> metric: rel. max error %.3g, complexity %.6g (target 5000)\n",
-    err, r.complexity);
+  std::printf(
+    "[ figures ] quadratic -> metric: rel. max error %.3g, complexity %.6g (target 5000)\n", err,
+    r.complexity);
   EXPECT_LT(err, 2e-3); // the complexity tolerance (1e-3) bounds D, hence the metric
   EXPECT_NEAR(r.complexity / 5000.0, 1.0, 1e-3);
   EXPECT_NEAR(r.predictedVertices, kVerticesPerComplexity * r.complexity, 1e-9 * r.complexity);
