@@ -110,7 +110,7 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
   tetRecords_.resize(mesh_.tets.size());
   for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
   {
-    tetRecords_[t] = TetRecord{ mesh_.tets[t], neighbours_[t] };
+    tetRecords_[t] = makeTetRecord(mesh_.tets[t], neighbours_[t]);
   }
 
   // Boxes slightly inflated so points on a face are inside the box of both of its tets.
@@ -257,26 +257,36 @@ std::size_t BackgroundMesh::gridCell(const Vec3& p) const
   return cell;
 }
 
-bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const
+BackgroundMesh::TetRecord BackgroundMesh::makeTetRecord(
+  const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const
 {
-  const auto& tet = tetRecords_[static_cast<std::size_t>(t)].vertices;
-  const auto point = [&](int k) -> const Vec3&
-  { return pointRecords_[static_cast<std::size_t>(tet[static_cast<std::size_t>(k)])].x; };
-  const Vec3& p0 = point(0);
-  const Vec3 e1 = point(1) - p0;
-  const Vec3 e2 = point(2) - p0;
-  const Vec3 e3 = point(3) - p0;
-  const Vec3 q = p - p0;
+  TetRecord record{ tet, neighbours, mesh_.points[static_cast<std::size_t>(tet[0])], {}, false };
+  const Vec3& p0 = record.origin;
+  const Vec3 e1 = mesh_.points[static_cast<std::size_t>(tet[1])] - p0;
+  const Vec3 e2 = mesh_.points[static_cast<std::size_t>(tet[2])] - p0;
+  const Vec3 e3 = mesh_.points[static_cast<std::size_t>(tet[3])] - p0;
   const Vec3 c23 = e2.cross(e3);
   const double volume = e1.dot(c23);
-  if (!(std::abs(volume) > 0) || !std::isfinite(volume))
+  record.valid = std::abs(volume) > 0 && std::isfinite(volume);
+  if (record.valid)
+  {
+    const double inv = 1.0 / volume;
+    record.rows = { c23 * inv, e3.cross(e1) * inv, e1.cross(e2) * inv };
+  }
+  return record;
+}
+
+bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const
+{
+  const TetRecord& record = tetRecords_[static_cast<std::size_t>(t)];
+  if (!record.valid)
   {
     return false;
   }
-  const double inv = 1.0 / volume;
-  bary[1] = q.dot(c23) * inv;
-  bary[2] = q.dot(e3.cross(e1)) * inv;
-  bary[3] = q.dot(e1.cross(e2)) * inv;
+  const Vec3 q = p - record.origin;
+  bary[1] = record.rows[0].dot(q);
+  bary[2] = record.rows[1].dot(q);
+  bary[3] = record.rows[2].dot(q);
   bary[0] = 1.0 - bary[1] - bary[2] - bary[3];
   return true;
 }
@@ -385,11 +395,8 @@ PointLocation BackgroundMesh::locate(const Vec3& p, int* hint, double snapTolera
   int start = hint && *hint >= 0 && *hint < numTets ? *hint : -1;
   // A hint far from p (more than a few grid cells) would cost a long walk: use the grid.
   if (start < 0 ||
-    (p -
-      pointRecords_[static_cast<std::size_t>(
-                      tetRecords_[static_cast<std::size_t>(start)].vertices[0])]
-        .x)
-        .squaredNorm() > 4.0 * gridCellDiagonal_ * gridCellDiagonal_)
+    (p - tetRecords_[static_cast<std::size_t>(start)].origin).squaredNorm() >
+      4.0 * gridCellDiagonal_ * gridCellDiagonal_)
   {
     start = seedTet(p);
   }

@@ -71,17 +71,23 @@ private:
   void fillEmptySeeds();
   std::size_t gridCell(const Vec3& p) const;
 
-  /// Hot data packed so a walk step touches one cache line per tet and per vertex.
+  /// Hot data packed so a walk step touches only its own tet's record (two cache lines): the
+  /// barycentric map is precomputed, b_k = rows[k] . (p - origin) for k = 1..3, so no vertex
+  /// coordinates are loaded while walking (random queries are bound by cache misses).
   struct TetRecord
   {
     std::array<int, 4> vertices;
     std::array<int, 4> neighbours;
+    Vec3 origin;               ///< vertex 0
+    std::array<Vec3, 3> rows;  ///< (e2 x e3, e3 x e1, e1 x e2) / volume
+    bool valid;                ///< false for zero-volume or non-finite tets
   };
   struct PointRecord
   {
     Vec3 x;
     std::array<double, 6> log; ///< log M at the point, VTK order
   };
+  TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const;
 
   TetMesh mesh_;
   std::vector<Metric> metrics_;
