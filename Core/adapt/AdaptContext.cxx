@@ -10,7 +10,7 @@ namespace metricalign
 double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
   const std::array<double, 4>& sqrtDet)
 {
-  if (!isPositiveTet(*p[0], *p[1], *p[2], *p[3]))
+  if (!isSoundTet(*p[0], *p[1], *p[2], *p[3]))
   {
     return 0.0;
   }

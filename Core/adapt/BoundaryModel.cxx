@@ -248,20 +248,43 @@ void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
     ridgeNbr[b].push_back(a);
     segs.push_back({ { mesh.points[a], mesh.points[b] } });
   }
+  // A boundary vertex whose tets form several fans (on a non-manifold edge or vertex) is
+  // frozen: the operators see one fan through the adjacency walk, and moving, collapsing or
+  // splitting from one fan would leave the others behind (duplicate points, flat tets).
+  std::vector<int> incident(mesh.points.size(), 0);
+  for (int t = 0; t < nt; ++t)
+  {
+    if (mesh.alive(t))
+    {
+      for (int v : mesh.tets[t])
+      {
+        ++incident[v];
+      }
+    }
+  }
+  std::vector<int> ballV;
   corners.clear();
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
   {
     const auto& r = ridgeNbr[v];
-    if (r.empty())
+    bool severalFans = false;
+    if (mesh.kind[v] != VertexKind::Interior)
+    {
+      mesh.ball(static_cast<int>(v), ballV);
+      severalFans = static_cast<int>(ballV.size()) != incident[v];
+    }
+    if (r.empty() && !severalFans)
     {
       continue;
     }
-    bool corner = r.size() != 2;
+    bool corner = severalFans || r.size() != 2;
     if (!corner)
     {
+      // Any turn of an input ridge polyline is kept exactly: ridge points then only move
+      // along straight runs, so ridge edges stay on the input ridge (no chords).
       const Vec3 d1 = (mesh.points[v] - mesh.points[r[0]]).normalized();
       const Vec3 d2 = (mesh.points[r[1]] - mesh.points[v]).normalized();
-      corner = d1.dot(d2) < cosFeature;
+      corner = d1.dot(d2) < cosFeature || d1.cross(d2).norm() > kRidgeTurnTolerance;
     }
     mesh.kind[v] = corner ? VertexKind::Corner : VertexKind::Ridge;
     if (corner)

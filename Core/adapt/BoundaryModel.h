@@ -5,8 +5,8 @@
 /// (interfaces). Ridges: boundary edges whose two faces' normals differ by more than the
 /// feature angle, edges between faces of different tags, and edges with other than two
 /// boundary faces (non-manifold edges, interface junctions). Corners: vertices with a number
-/// of ridge edges other than 0 or 2, or where two ridge edges turn by more than the feature
-/// angle. Tags: the input boundary-face tags when given, else the connected components of the
+/// of ridge edges other than 0 or 2, where two ridge edges are not collinear (any turn beyond
+/// round-off), and boundary vertices whose tets form several fans (non-manifold vertices). Tags: the input boundary-face tags when given, else the connected components of the
 /// boundary separated by ridges. Projection returns the nearest point of the input surface of
 /// one tag, or of the input ridge polylines, through a uniform grid of primitives.
 #pragma once
@@ -19,6 +19,9 @@
 
 namespace metricalign
 {
+
+/// Sine of the smallest turn of an input ridge polyline kept as a corner (beyond round-off).
+constexpr double kRidgeTurnTolerance = 1e-6;
 
 /// Key of an undirected edge.
 inline std::uint64_t edgeKey(int a, int b)
@@ -48,8 +51,11 @@ public:
   void removeRidgeEdge(int a, int b) { ridgeEdges.erase(edgeKey(a, b)); }
 
   /// Edges of more than two domain-boundary faces (e.g. two cubes sharing an edge): their tets
-  /// form several fans, so they are never split (they stay ridges between corners).
+  /// form several fans, which the adjacency walks do not join. Their vertices are frozen
+  /// (corners); splitEdge splits all fans at once on the edge line and keeps this set.
   bool isNonManifoldEdge(int a, int b) const { return nonManifoldEdges.count(edgeKey(a, b)) > 0; }
+  void addNonManifoldEdge(int a, int b) { nonManifoldEdges.insert(edgeKey(a, b)); }
+  void removeNonManifoldEdge(int a, int b) { nonManifoldEdges.erase(edgeKey(a, b)); }
 
   std::size_t ridgeEdgeCount() const { return ridgeEdges.size(); }
   std::size_t cornerCount() const { return corners.size(); }

@@ -136,7 +136,7 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
         std::array<Vec3, 4> q{ { mesh.points[mesh.tets[t][0]], mesh.points[mesh.tets[t][1]],
           mesh.points[mesh.tets[t][2]], mesh.points[mesh.tets[t][3]] } };
         q[i] = p;
-        if (!isPositiveTet(q[0], q[1], q[2], q[3]))
+        if (!isSoundTet(q[0], q[1], q[2], q[3]))
         {
           bad = t;
         }

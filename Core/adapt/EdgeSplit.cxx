@@ -22,12 +22,24 @@ double metricMidpointParameter(double la, double lb)
 int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDistance)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  if (ctx.boundary.isNonManifoldEdge(a, b))
-  {
-    return -1;
-  }
+  const bool nonManifold = ctx.boundary.isNonManifoldEdge(a, b);
   std::vector<int> shell;
-  mesh.shell(a, b, shell);
+  if (nonManifold)
+  {
+    // Several fans: the walk from a sees one of them, so every tet of the edge is gathered
+    // (rare edges, a linear scan) and all fans are split by the same point.
+    for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+    {
+      if (mesh.alive(t) && mesh.localIndex(t, a) >= 0 && mesh.localIndex(t, b) >= 0)
+      {
+        shell.push_back(t);
+      }
+    }
+  }
+  else
+  {
+    mesh.shell(a, b, shell);
+  }
   if (shell.empty())
   {
     return -1;
@@ -54,9 +66,14 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
   const double t = metricMidpointParameter(mesh.metrics[a].length(d), mesh.metrics[b].length(d));
   Vec3 p = mesh.points[a] + t * d;
   VertexKind kind = VertexKind::Interior;
-  if (ridge)
+  if (nonManifold)
   {
-    p = ctx.boundary.projectToRidge(p);
+    kind = VertexKind::Corner;
+  }
+  else if (ridge)
+  {
+    // Ridge edges lie on straight runs of the input ridges (every turn is a corner): the
+    // point on the segment is on the ridge; a projection could pick another sheet or ridge.
     kind = VertexKind::Ridge;
   }
   else if (tag >= 0)
@@ -131,6 +148,12 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
   {
     mesh.popVertex();
     return -1;
+  }
+  if (nonManifold)
+  {
+    ctx.boundary.removeNonManifoldEdge(a, b);
+    ctx.boundary.addNonManifoldEdge(a, pv);
+    ctx.boundary.addNonManifoldEdge(pv, b);
   }
   if (ridge)
   {

@@ -313,7 +313,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     timer.begin("placement", 0.2);
     placeVolumePoints(ctx);
 
-    timer.begin("cleanup", 0.5);
+    timer.begin("cleanup_after_placement", 0.5);
     removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
     ctx.inputVertexCount = 0;
 

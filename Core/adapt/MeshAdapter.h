@@ -7,7 +7,8 @@
 ///                 options.allowLargeOutput;
 ///  "surface"      boundary model (patches, ridges, corners) and surface adaptation;
 ///  "placement"    volume points by the chosen strategy, metric Delaunay cavity insertion;
-///  "cleanup"      removal of the coarse input's interior points;
+///  "cleanup"      removal of the coarse input's interior points before placement;
+///  "cleanup_after_placement"  the same for those the placement unblocked;
 ///  "optimisation" cycles of split / collapse / reconnection / smoothing (maxIterations);
 ///  "output"       compaction, own summary and the list of targets not met.
 /// The mesh is valid at every step (every new tet certainly positive). Deterministic.

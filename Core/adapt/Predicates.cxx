@@ -1,5 +1,6 @@
 #include "adapt/Predicates.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,6 +31,18 @@ int orient3dSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
     return -1;
   }
   return 0;
+}
+
+bool isSoundTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  if (!isPositiveTet(a, b, c, d))
+  {
+    return false;
+  }
+  const double l2 = std::max({ (b - a).squaredNorm(), (c - a).squaredNorm(), (d - a).squaredNorm(),
+    (c - b).squaredNorm(), (d - b).squaredNorm(), (d - c).squaredNorm() });
+  const double l = std::sqrt(l2);
+  return tetVolume(a, b, c, d) >= kFlatTetRatio * l2 * l;
 }
 
 } // namespace metricalign

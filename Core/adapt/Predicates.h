@@ -25,4 +25,12 @@ inline bool isPositiveTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec
   return orient3dSign(a, b, c, d) > 0;
 }
 
+/// Relative volume below which a new tet counts as flat: |V| < kFlatTetRatio * L^3 (L its
+/// longest edge). Such tets are certainly positive yet numerically degenerate (coincident or
+/// collinear points); operations refuse them like inverted tets.
+constexpr double kFlatTetRatio = 1e-12;
+
+/// True when the tet is certainly positive and not flat (V >= kFlatTetRatio L^3).
+bool isSoundTet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
 } // namespace metricalign

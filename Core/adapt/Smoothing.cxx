@@ -29,11 +29,16 @@ bool smoothVertex(AdaptContext& ctx, int v)
   const Vec3 x = mesh.points[v];
   Vec3 target = Vec3::Zero();
   int count = 0;
+  std::vector<int> ridgeNbrs;
   for (int j : nbrs)
   {
     if (kind == VertexKind::Ridge && !ctx.boundary.isRidgeEdge(v, j))
     {
       continue;
+    }
+    if (kind == VertexKind::Ridge)
+    {
+      ridgeNbrs.push_back(j);
     }
     const double l = ctx.edgeLength(v, j);
     if (!(l > 0.0))
@@ -43,7 +48,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
     target += mesh.points[j] + (x - mesh.points[j]) / l;
     ++count;
   }
-  if (count == 0)
+  if (count == 0 || (kind == VertexKind::Ridge && ridgeNbrs.size() != 2))
   {
     return false;
   }
@@ -67,7 +72,8 @@ bool smoothVertex(AdaptContext& ctx, int v)
     Vec3 p = x + w * (target - x);
     if (kind == VertexKind::Ridge)
     {
-      p = ctx.boundary.projectToRidge(p);
+      // Only along the straight ridge run between its two ridge neighbours.
+      p = closestPointOnSegment(p, mesh.points[ridgeNbrs[0]], mesh.points[ridgeNbrs[1]]);
     }
     else if (kind == VertexKind::Surface)
     {

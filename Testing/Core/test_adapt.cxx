@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -254,6 +255,134 @@ TEST(Adapt, TwoCubesSharingAnEdgeStayValid)
   expectValid(r, 2.0);
   EXPECT_TRUE(hasPoint(r, Vec3(1, 1, 0)));
   EXPECT_TRUE(hasPoint(r, Vec3(1, 1, 1)));
+}
+
+/// Smallest |volume| / (longest edge)^3 over the tets: near 0 for flat tets.
+double minRelativeVolume(const AdaptResult& r)
+{
+  double worst = 1e300;
+  for (const auto& t : r.tets)
+  {
+    double longest = 0.0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        longest = std::max(longest, (r.points[t[a]] - r.points[t[b]]).norm());
+    const double v = tetVolume(r.points[t[0]], r.points[t[1]], r.points[t[2]], r.points[t[3]]);
+    worst = std::min(worst, std::abs(v) / (longest * longest * longest));
+  }
+  return worst;
+}
+
+/// Smallest distance between two output points (sorted sweep on x).
+double minPointDistance(const AdaptResult& r)
+{
+  std::vector<Vec3> p = r.points;
+  std::sort(p.begin(), p.end(), [](const Vec3& a, const Vec3& b) { return a[0] < b[0]; });
+  double best = 1e300;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size() && p[j][0] - p[i][0] < best; ++j)
+      best = std::min(best, (p[j] - p[i]).norm());
+  return best;
+}
+
+TEST(Adapt, NonManifoldEdgeHasNoFlatTetsNorDuplicatePoints)
+{
+  // Two cubes sharing the edge x=y=1, on a 2-per-unit Kuhn grid (as the pvpython test).
+  const testmesh::Mesh m = testmesh::box(4, 4, 2, Vec3(0, 0, 0), Vec3(2, 2, 1),
+    [](int i, int j, int) { return i / 2 == j / 2; });
+  for (double h : { 0.2, 0.1 })
+  {
+    const AnalyticMetric metric(AnalyticMetricKind::Uniform, h, h);
+    const AdaptResult r = run(m, metric, PointPlacement::Standard);
+    expectValid(r, 2.0);
+    EXPECT_GT(minRelativeVolume(r), 1e-12) << "h = " << h;
+    EXPECT_GT(minPointDistance(r), 1e-9) << "h = " << h;
+    // Points on the shared edge lie exactly on its line.
+    for (const Vec3& p : r.points)
+      if (std::abs(p[0] - 1) < 1e-6 && std::abs(p[1] - 1) < 1e-6)
+      {
+        EXPECT_EQ(p[0], 1.0) << p.transpose();
+        EXPECT_EQ(p[1], 1.0) << p.transpose();
+      }
+  }
+}
+
+/// 24-sided faceted cylinder of radius 0.5 and height 1 (3 layers of prism wedges around the
+/// axis, each split into 3 tets with conforming diagonals): its rims turn by 15 degrees.
+testmesh::Mesh facetedCylinder(int sides)
+{
+  testmesh::Mesh m;
+  const int perLayer = sides + 1;
+  for (int k = 0; k < 4; ++k)
+  {
+    for (int i = 0; i < sides; ++i)
+    {
+      const double a = 2.0 * M_PI * i / sides;
+      m.points.push_back(Vec3(0.5 + 0.5 * std::cos(a), 0.5 + 0.5 * std::sin(a), k / 3.0));
+    }
+    m.points.push_back(Vec3(0.5, 0.5, k / 3.0));
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int i = 0; i < sides; ++i)
+    {
+      const int c = k * perLayer + sides, a = k * perLayer + i, b = k * perLayer + (i + 1) % sides;
+      const int c1 = c + perLayer, a1 = a + perLayer, b1 = b + perLayer;
+      for (std::array<int, 4> t : { std::array<int, 4>{ { c, a, b, c1 } }, std::array<int, 4>{ { a, b, c1, a1 } },
+             std::array<int, 4>{ { b, c1, a1, b1 } } })
+      {
+        if (tetVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < 0)
+        {
+          std::swap(t[2], t[3]);
+        }
+        m.tets.push_back(t);
+      }
+    }
+  }
+  return m;
+}
+
+TEST(Adapt, FacetedCylinderKeepsItsRimPolylines)
+{
+  const int sides = 24;
+  const testmesh::Mesh m = facetedCylinder(sides);
+  const double volume = sides / 2.0 * 0.25 * std::sin(2.0 * M_PI / sides);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  for (PointPlacement placement : { PointPlacement::Standard, PointPlacement::Orthogonal })
+  {
+    const AdaptResult r = run(m, metric, placement);
+    ASSERT_TRUE(r.ok) << r.message;
+    const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+    EXPECT_EQ(v.nonPositive, 0u);
+    EXPECT_EQ(v.nonManifold, 0u);
+    // The side facets meet at 15 degree folds that are not ridges: chords across them may
+    // lose some volume (0.52% measured); the rims themselves are checked exactly below.
+    EXPECT_NEAR(v.volume, volume, 1e-2 * volume) << (placement == PointPlacement::Standard ? "Standard" : "Orthogonal");
+    EXPECT_GT(minRelativeVolume(r), 1e-12);
+    // Every rim vertex (where the rim turns) is kept exactly.
+    for (const Vec3& p : m.points)
+    {
+      if ((p[2] == 0.0 || p[2] == 1.0) && (p - Vec3(0.5, 0.5, p[2])).norm() > 0.25)
+      {
+        EXPECT_TRUE(hasPoint(r, p)) << p.transpose();
+      }
+    }
+    // Rim points lie on the rim polygon: no output point on a cap lies outside it.
+    for (const Vec3& p : r.points)
+    {
+      if (p[2] != 0.0 && p[2] != 1.0)
+      {
+        continue;
+      }
+      const double angle = std::atan2(p[1] - 0.5, p[0] - 0.5);
+      const double sector = std::floor(angle / (2.0 * M_PI / sides));
+      const double mid = (sector + 0.5) * 2.0 * M_PI / sides;
+      // Distance of the polygon's edge line from the axis along the sector's bisector.
+      const double apothem = 0.5 * std::cos(M_PI / sides);
+      const double radial = (p[0] - 0.5) * std::cos(mid) + (p[1] - 0.5) * std::sin(mid);
+      EXPECT_LE(radial, apothem + 1e-12) << p.transpose();
+    }
+  }
 }
 
 TEST(Adapt, OrthogonalAlignsMoreThanStandard)

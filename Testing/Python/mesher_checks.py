@@ -17,7 +17,7 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 # Tet faces opposite each vertex, oriented outward for a positive tet.
 TET_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
 # Stages of the run summary (Core/adapt/MeshAdapter.h) and its count keys.
-SUMMARY_STAGES = ["check", "surface", "placement", "cleanup", "optimisation", "output"]
+SUMMARY_STAGES = ["check", "surface", "cleanup", "placement", "cleanup_after_placement", "optimisation", "output"]
 SUMMARY_KEYS = ["seconds", "input_vertices", "input_tets", "vertices", "tets", "inserted",
                 "split", "collapsed", "swapped", "smoothed", "ridge_edges", "corners",
                 "iterations", "predicted_tets", "edges_in_band", "quality_min", "quality_mean",
@@ -353,7 +353,16 @@ def summary(output):
     array = output.GetFieldData().GetAbstractArray(SUMMARY_NAME)
     if array is None or array.GetNumberOfValues() < 1:
         return None
-    return json.loads(array.GetValue(0))
+    return json.loads(array.GetValue(0), object_pairs_hook=_unique_keys)
+
+
+def _unique_keys(pairs):
+    """JSON object hook refusing duplicate keys (json.loads would keep the last silently)."""
+    keys = [k for k, _ in pairs]
+    duplicates = sorted(set(k for k in keys if keys.count(k) > 1))
+    if duplicates:
+        raise ValueError("duplicate JSON keys %s" % duplicates)
+    return dict(pairs)
 
 
 def summary_failures(output):
