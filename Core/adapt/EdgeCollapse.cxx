@@ -31,6 +31,28 @@ void boundaryNeighbours(MutableTetMesh& mesh, const std::vector<int>& ballOfV, i
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
+/// Relative change of the ball's volume above which a boundary collapse is refused: removing
+/// a boundary vertex on a fold of the input surface (a smooth edge below the feature angle,
+/// e.g. between facets of a faceted cylinder) would replace the fold by a chord.
+constexpr double kMaxBoundaryVolumeChange = 1e-2;
+
+bool keepsBoundaryVolume(const MutableTetMesh& mesh, const std::vector<int>& ballA, const std::vector<NewTet>& added)
+{
+  auto volumeOf = [&](const std::array<int, 4>& v) {
+    return tetVolume(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]);
+  };
+  double before = 0.0;
+  for (int t : ballA)
+  {
+    before += volumeOf(mesh.tets[t]);
+  }
+  double after = 0.0;
+  for (const NewTet& nt : added)
+  {
+    after += volumeOf(nt.v);
+  }
+  return std::abs(after - before) <= kMaxBoundaryVolumeChange * std::abs(before);
+}
 } // namespace
 
 bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b)
@@ -93,6 +115,10 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     added.push_back(nt);
   }
   if (shellVerts.empty())
+  {
+    return false;
+  }
+  if (mesh.kind[a] != VertexKind::Interior && !keepsBoundaryVolume(mesh, ballA, added))
   {
     return false;
   }

@@ -356,8 +356,9 @@ TEST(Adapt, FacetedCylinderKeepsItsRimPolylines)
     EXPECT_EQ(v.nonPositive, 0u);
     EXPECT_EQ(v.nonManifold, 0u);
     // The side facets meet at 15 degree folds that are not ridges: chords across them may
-    // lose some volume (0.52% measured); the rims themselves are checked exactly below.
-    EXPECT_NEAR(v.volume, volume, 1e-2 * volume) << (placement == PointPlacement::Standard ? "Standard" : "Orthogonal");
+    // lose some volume (0.23% Standard, 0.12% Orthogonal measured; 0.52% before boundary
+    // collapses were refused from changing the volume); the rims are checked exactly below.
+    EXPECT_NEAR(v.volume, volume, 5e-3 * volume) << (placement == PointPlacement::Standard ? "Standard" : "Orthogonal");
     EXPECT_GT(minRelativeVolume(r), 1e-12);
     // Every rim vertex (where the rim turns) is kept exactly.
     for (const Vec3& p : m.points)
