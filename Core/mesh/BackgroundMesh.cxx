@@ -1,5 +1,7 @@
 #include "mesh/BackgroundMesh.h"
 
+#include "quality/SymmetricSpectrum.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -440,7 +442,29 @@ Metric BackgroundMesh::metricAt(const PointLocation& loc) const
       sum[k] += w * l[static_cast<std::size_t>(k)];
     }
   }
-  return expOf(sum);
+  return expOfLogTensor(sum);
+}
+
+Metric BackgroundMesh::expOfLogTensor(const Metric& logTensor)
+{
+  // exp by Newton interpolation on the eigenvalues (no eigenvectors): several times cheaper
+  // than a decomposition, and immune to the repeated eigenvalues of typical metrics (two equal
+  // sizes) that send the closed-form eigenvector solver to its iterative fallback. Its
+  // absolute round-off grows with the eigenvalue spread, so very anisotropic tensors (size
+  // ratio above 1e4, eigenvalue ratio above 1e8) take the decomposition instead.
+  const ExpQuadraticForm form = expQuadraticForm(logTensor);
+  const Vec3& mu = form.spectrum.mu;
+  if (!(mu[0] - mu[2] < std::log(1e8)))
+  {
+    return expOf(logTensor);
+  }
+  Metric m = expOfShifted(form);
+  const double scale = std::exp(form.spectrum.tau);
+  for (int k = 0; k < 6; ++k)
+  {
+    m[k] *= scale;
+  }
+  return m;
 }
 
 Metric BackgroundMesh::evaluate(const Vec3& p, int* hint) const

@@ -87,6 +87,7 @@ private:
     Vec3 x;
     std::array<double, 6> log; ///< log M at the point, VTK order
   };
+  static Metric expOfLogTensor(const Metric& logTensor);
   TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const;
 
   TetMesh mesh_;

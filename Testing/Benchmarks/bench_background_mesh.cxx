@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <random>
+#include <thread>
+#include <vector>
 
 using namespace metricalign;
 
@@ -138,6 +140,31 @@ int main(int argc, char** argv)
   run("metric, coherent points, hint", coherent, true, true);
   run("locate, random points, hint = previous", random, true, false);
   run("metric, points in [-1,2]^3 (mostly outside)", outside, false, true);
+
+  // Queries are const and thread-safe: the same random metric queries on 2 threads (wall time).
+  {
+    const int threads = 2;
+    std::vector<double> sums(threads, 0.0);
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    for (int k = 0; k < threads; ++k)
+    {
+      pool.emplace_back([&, k]() {
+        for (std::size_t i = k; i < random.size(); i += threads)
+        {
+          sums[k] += bg.evaluate(random[i], nullptr)[0];
+        }
+      });
+    }
+    for (auto& t : pool)
+    {
+      t.join();
+    }
+    const double s = seconds(start);
+    checksum += sums[0] + sums[1];
+    std::printf("%-44s %10.0f queries/s wall (%d threads)\n", "metric, random points, no hint",
+      random.size() / s, threads);
+  }
   std::printf("(checksum %g)\n", checksum);
   return 0;
 }
