@@ -13,6 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
@@ -54,6 +55,31 @@ vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int 
               "select one in 'Metric'";
   }
   return fallback;
+}
+
+bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association,
+  vtkInformation* selection, bool repair, std::vector<Metric>& metrics, std::string& error,
+  std::string& warning)
+{
+  const char* selectedName = selection && selection->Has(vtkDataObject::FIELD_NAME())
+    ? selection->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  std::string message;
+  vtkDataArray* metricArray = resolveMetricArray(input, selected, association, selectedName, message);
+  if (!metricArray)
+  {
+    error = message + ".";
+    return false;
+  }
+  MetricValidationOptions validation;
+  validation.repair = repair ? MetricRepair::ClampEigenvalues : MetricRepair::Fail;
+  if (!toCoreMetrics(metricArray, validation, metrics, message))
+  {
+    error = "Invalid metric: " + message;
+    return false;
+  }
+  warning = message;
+  return true;
 }
 
 bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,

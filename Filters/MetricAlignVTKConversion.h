@@ -17,6 +17,7 @@ class vtkAlgorithm;
 class vtkDataArray;
 class vtkDataSet;
 class vtkDoubleArray;
+class vtkInformation;
 class vtkPoints;
 class vtkUnstructuredGrid;
 
@@ -29,6 +30,14 @@ namespace metricalign
 /// a user-facing message when there is none or it is not point data.
 vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
   const char* selectedName, std::string& message);
+
+/// Everything a filter does to obtain its metric: resolve the array (resolveMetricArray, the
+/// name taken from `selection`, the algorithm's input-array information), then validate and
+/// convert it (repair = clamp eigenvalues). Returns false with the user-facing error; `warning`
+/// gets notes such as repaired tensors.
+bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association,
+  vtkInformation* selection, bool repair, std::vector<Metric>& metrics, std::string& error,
+  std::string& warning);
 
 /// Reads a 6- or 9-component point tensor array (float or double) into validated metrics.
 /// Returns false with a message naming the first offending point on bad input.

@@ -192,28 +192,18 @@ int vtkMetricAlignedMesher::RequestData(
 
   int association = -1;
   vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
-  vtkInformation* selection = this->GetInputArrayInformation(0);
-  const char* selectedName =
-    selection->Has(vtkDataObject::FIELD_NAME()) ? selection->Get(vtkDataObject::FIELD_NAME()) : nullptr;
-  std::string message;
-  vtkDataArray* metricArray =
-    resolveMetricArray(input, selected, association, selectedName, message);
-  if (!metricArray)
-  {
-    vtkErrorMacro(<< message << ".");
-    return 0;
-  }
-  MetricValidationOptions validation;
-  validation.repair = this->RepairMetric ? MetricRepair::ClampEigenvalues : MetricRepair::Fail;
   std::vector<Metric> metrics;
-  if (!toCoreMetrics(metricArray, validation, metrics, message))
+  std::string error;
+  std::string warning;
+  if (!readInputMetrics(input, selected, association, this->GetInputArrayInformation(0),
+        this->RepairMetric, metrics, error, warning))
   {
-    vtkErrorMacro("Invalid metric: " << message);
+    vtkErrorMacro(<< error);
     return 0;
   }
-  if (!message.empty())
+  if (!warning.empty())
   {
-    vtkWarningMacro(<< message);
+    vtkWarningMacro(<< warning);
   }
 
   this->SetProgressText("tetrahedralising the input");
