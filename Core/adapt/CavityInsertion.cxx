@@ -273,4 +273,16 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
   return InsertStatus::Inserted;
 }
 
+void countInsertStatus(AdaptStats& stats, InsertStatus s)
+{
+  if (s == InsertStatus::TooClose)
+  {
+    ++stats.rejectedTooClose;
+  }
+  else if (s != InsertStatus::Inserted)
+  {
+    ++stats.rejectedOutside;
+  }
+}
+
 } // namespace metricalign

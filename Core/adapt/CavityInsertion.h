@@ -35,4 +35,7 @@ int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start);
 InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
   std::vector<int>* newTets = nullptr, double weight = 0.0);
 
+/// Counts a refused insertion in the stats (too close, or outside / failed).
+void countInsertStatus(AdaptStats& stats, InsertStatus s);
+
 } // namespace metricalign

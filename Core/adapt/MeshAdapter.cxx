@@ -318,16 +318,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
-    OptimizationBands bands;
-    if (options.placement == PointPlacement::Orthogonal)
-    {
-      // Keep the lattice: only repair what leaves [0.4, 2.5] or is really poor.
-      bands.splitAbove = 2.0;
-      bands.collapseBelow = 0.5;
-      bands.maxCollapsedLength = 2.0;
-      bands.swapBelow = 0.35;
-      bands.smoothBelow = 0.4;
-    }
+    const OptimizationBands bands = optimizationBandsFor(options);
     for (int it = 0; it < options.maxIterations; ++it)
     {
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
