@@ -172,7 +172,7 @@ std::vector<Vec3> toCorePoints(vtkPoints* points)
   return result;
 }
 
-TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid)
+TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vector<int>* canonical)
 {
   const std::vector<Vec3> points = toCorePoints(grid->GetPoints());
   vtkCellArray* cells = grid->GetCells();
@@ -187,6 +187,13 @@ TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid)
     std::copy(offsetRange.begin(), offsetRange.end(), offsets.begin());
     const auto connRange = vtk::DataArrayValueRange<1>(cells->GetConnectivityArray());
     connectivity.assign(connRange.begin(), connRange.end());
+    if (canonical)
+    {
+      for (std::int64_t& id : connectivity)
+      {
+        id = (id >= 0 && id < static_cast<std::int64_t>(canonical->size())) ? (*canonical)[id] : id;
+      }
+    }
     for (vtkIdType c = 0; c < numCells; ++c)
     {
       types[static_cast<std::size_t>(c)] = static_cast<unsigned char>(grid->GetCellType(c));

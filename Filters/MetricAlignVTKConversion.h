@@ -52,8 +52,10 @@ vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(const std::vector<Metric>& metr
 
 std::vector<Vec3> toCorePoints(vtkPoints* points);
 
-/// Every cell of the grid, tetrahedralised conformingly (see CellTetrahedralizer).
-TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid);
+/// Every cell of the grid, tetrahedralised conformingly (see CellTetrahedralizer). With
+/// `canonical` (one id per point, e.g. WeldResult::canonical), cells are read through it, so
+/// cells carrying their own copies of shared points become one conforming mesh.
+TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vector<int>* canonical = nullptr);
 
 /// A tetrahedral grid from Core points and tets.
 vtkSmartPointer<vtkUnstructuredGrid> toVTKTetGrid(

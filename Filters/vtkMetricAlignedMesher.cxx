@@ -6,6 +6,7 @@
 #include "MetricQualityArrays.h"
 #include "adapt/MeshAdapter.h"
 #include "mesh/BackgroundMesh.h"
+#include "mesh/CoincidentPoints.h"
 #include "metric/MetricInterpolation.h"
 #include "quality/MeshQuality.h"
 
@@ -74,7 +75,7 @@ void completeSteinerMetrics(const TetMesh& mesh, std::vector<Metric>& metrics)
 
 /// Boundary-region ids given on the input's 2D cells (triangles, and quads split along the
 /// diagonal through their smallest point id, as the tetrahedralisation splits them).
-void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName,
+void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName, const std::vector<int>& canonical,
   std::vector<std::array<int, 3>>& faces, std::vector<int>& tags)
 {
   vtkDataArray* ids = arrayName ? input->GetCellData()->GetArray(arrayName) : nullptr;
@@ -89,13 +90,18 @@ void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName,
     {
       continue;
     }
-    const vtkIdType* p = nullptr;
+    const vtkIdType* raw = nullptr;
     vtkIdType n = 0;
-    input->GetCellPoints(c, n, p);
+    std::array<int, 4> p{};
+    input->GetCellPoints(c, n, raw);
+    for (vtkIdType k = 0; k < n && k < 4; ++k)
+    {
+      p[k] = canonical[static_cast<std::size_t>(raw[k])];
+    }
     const int tag = static_cast<int>(ids->GetComponent(c, 0));
     if (type == VTK_TRIANGLE)
     {
-      faces.push_back({ static_cast<int>(p[0]), static_cast<int>(p[1]), static_cast<int>(p[2]) });
+      faces.push_back({ p[0], p[1], p[2] });
       tags.push_back(tag);
       continue;
     }
@@ -104,8 +110,7 @@ void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName,
     {
       first = p[k] < p[first] ? k : first;
     }
-    const int a = static_cast<int>(p[first]), b = static_cast<int>(p[(first + 1) % 4]),
-              d = static_cast<int>(p[(first + 2) % 4]), e = static_cast<int>(p[(first + 3) % 4]);
+    const int a = p[first], b = p[(first + 1) % 4], d = p[(first + 2) % 4], e = p[(first + 3) % 4];
     faces.push_back({ a, b, d });
     faces.push_back({ a, d, e });
     tags.push_back(tag);
@@ -207,7 +212,12 @@ int vtkMetricAlignedMesher::RequestData(
   }
 
   this->SetProgressText("tetrahedralising the input");
-  TetrahedralizeResult cells = toCoreTetrahedra(input);
+  // Cells that carry their own copies of shared points (blocks appended without merging,
+  // per-zone exports) are read as one mesh: otherwise the copies leave an internal crack that
+  // the mesher would keep as boundary. The tolerance only catches exact and round-off copies.
+  const std::vector<Vec3> inputPoints = toCorePoints(input->GetPoints());
+  const WeldResult weld = findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
+  TetrahedralizeResult cells = toCoreTetrahedra(input, &weld.canonical);
   if (!cells.ok)
   {
     vtkErrorMacro("Cannot use the input cells: " << cells.message);
@@ -222,6 +232,13 @@ int vtkMetricAlignedMesher::RequestData(
   if (!cells.message.empty())
   {
     vtkWarningMacro(<< cells.message);
+  }
+  if (weld.weldedPoints > 0)
+  {
+    vtkWarningMacro(<< weld.weldedPoints
+                    << " input points coincide with other points (cells carrying their own copies of shared "
+                       "points); the copies were merged so the domain is meshed as one piece, without an "
+                       "internal crack.");
   }
   completeSteinerMetrics(cells.mesh, metrics);
 
@@ -247,7 +264,7 @@ int vtkMetricAlignedMesher::RequestData(
   adaptInput.metric = &background;
   std::vector<std::array<int, 3>> taggedFaces;
   std::vector<int> faceTags;
-  collectTaggedFaces(input, this->BoundaryRegionArrayName, taggedFaces, faceTags);
+  collectTaggedFaces(input, this->BoundaryRegionArrayName, weld.canonical, taggedFaces, faceTags);
   if (!taggedFaces.empty())
   {
     adaptInput.taggedFaces = &taggedFaces;

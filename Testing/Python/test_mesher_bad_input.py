@@ -184,6 +184,22 @@ if not run.errors and run.mesh.GetNumberOfCells():
         if abs(vol[part].sum() - 1.0) > 1e-9:
             failures.append("two boxes: the %s box has volume %.15g, expected 1" % (name, vol[part].sum()))
 
+# Two touching boxes given with their own copies of the shared face's points (appended
+# without merging): meshed as one domain, no internal crack (validate finds any boundary face
+# off the outer surface of the merged 2 x 1 x 1 box), with a warning saying so.
+from vtkmodules.vtkFiltersCore import vtkAppendFilter
+append = vtkAppendFilter()
+append.MergePointsOff()
+for cube in [(0, 0, 0), (1, 0, 0)]:
+    append.AddInputData(C.cube_union([cube], resolution=2, metric=C.uniform_metric(0.25)))
+append.Update()
+copies = append.GetOutput()
+merged = C.cube_union([(0, 0, 0), (1, 0, 0)], resolution=2, metric=C.uniform_metric(0.25))
+if copies.GetNumberOfPoints() <= merged.GetNumberOfPoints():
+    failures.append("copied-points case: the appended grid should carry duplicate points")
+case("touching boxes with copied shared points", copies, warning=["coincide", "merged"],
+     reference=C.Reference(merged, 2.0))
+
 # Inverted input cells: one tet, then every tet, given with negative orientation.
 for label, which in [("one inverted input tet", [17]), ("all input tets inverted", None)]:
     g = box()
