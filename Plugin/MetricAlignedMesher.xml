@@ -7,7 +7,9 @@
         Generates a valid, boundary-conforming tetrahedral mesh of the input's domain whose edges
         have unit length in the metric. The input is the background mesh: any linear 3D cells
         (tetrahedra, hexahedra, voxels, wedges, pyramids) with a metric point tensor array; the
-        metric is interpolated (log-Euclidean) from it at every new point. The boundary is
+        metric is interpolated (log-Euclidean) from it at every new point. Coincident input
+        points (cells carrying their own copies of shared points) are merged first, with a
+        warning, so the domain is meshed as one piece. The boundary is
         adapted too (its points stay on the input surface; ridges and corners are kept exactly);
         regions given by an integer cell array keep their interfaces. Output 0: the tetrahedral
         grid with the interpolated "Metric" point array, "RegionId" cell data when the input has
