@@ -1,11 +1,14 @@
 #include "mesh/BackgroundMesh.h"
 
+#include "quality/HugePages.h"
 #include "quality/SymmetricSpectrum.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace metricalign
 {
@@ -77,6 +80,28 @@ std::array<double, 3> closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3
   return { { 1 - v - w, v, w } };
 }
 
+/// The low 21 bits of x spread to every third bit (bit i -> bit 3i).
+std::uint64_t spreadBits(std::uint64_t x)
+{
+  x &= 0x1fffff;
+  x = (x | x << 32) & 0x1f00000000ffffULL;
+  x = (x | x << 16) & 0x1f0000ff0000ffULL;
+  x = (x | x << 8) & 0x100f00f00f00f00fULL;
+  x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
+  x = (x | x << 2) & 0x1249249249249249ULL;
+  return x;
+}
+
+/// Asks for the cache line at address a ahead of its use (no-op where unsupported).
+inline void prefetch(const void* a)
+{
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(a);
+#else
+  (void)a;
+#endif
+}
+
 } // namespace
 
 BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
@@ -98,21 +123,22 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
       }
     }
   }
-  pointRecords_.resize(metrics_.size());
-  for (std::size_t i = 0; i < metrics_.size(); ++i)
-  {
-    pointRecords_[i] = PointRecord{ mesh_.points[i], logOf(metrics_[i]).m };
-  }
   for (const Vec3& p : mesh_.points)
   {
     bounds_.extend(p);
   }
   diagonal_ = mesh_.points.empty() ? 0.0 : bounds_.diagonal().norm();
+  const std::vector<int> internalPoint = mortonPointOrder();
+  resizeLarge(pointRecords_, metrics_.size());
+  for (std::size_t i = 0; i < metrics_.size(); ++i)
+  {
+    pointRecords_[static_cast<std::size_t>(internalPoint[i])] = PointRecord{ logOf(metrics_[i]).m };
+  }
   neighbours_ = buildFaceAdjacency(mesh_);
-  tetRecords_.resize(mesh_.tets.size());
+  resizeLarge(tetRecords_, mesh_.tets.size());
   for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
   {
-    tetRecords_[t] = makeTetRecord(mesh_.tets[t], neighbours_[t]);
+    tetRecords_[t] = makeTetRecord(mesh_.tets[t], neighbours_[t], internalPoint);
   }
 
   // Boxes slightly inflated so points on a face are inside the box of both of its tets.
@@ -148,6 +174,32 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
   }
   boundaryTree_ = BoxTree(boxes);
   buildSeedGrid();
+}
+
+std::vector<int> BackgroundMesh::mortonPointOrder() const
+{
+  // Quantise to 21 bits per axis over the bounding box; ties keep the input order.
+  const std::size_t n = mesh_.points.size();
+  std::vector<std::pair<std::uint64_t, int>> keys(n);
+  const Vec3 extent = bounds_.diagonal();
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double x = extent[a] > 0 ? (mesh_.points[i][a] - bounds_.min()[a]) / extent[a] : 0.0;
+      const double q = std::clamp(x, 0.0, 1.0) * 2097151.0;
+      code |= spreadBits(static_cast<std::uint64_t>(q == q ? q : 0.0)) << a;
+    }
+    keys[i] = { code, static_cast<int>(i) };
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<int> internal(n);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    internal[static_cast<std::size_t>(keys[k].second)] = static_cast<int>(k);
+  }
+  return internal;
 }
 
 void BackgroundMesh::buildSeedGrid()
@@ -259,21 +311,31 @@ std::size_t BackgroundMesh::gridCell(const Vec3& p) const
   return cell;
 }
 
-BackgroundMesh::TetRecord BackgroundMesh::makeTetRecord(
-  const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const
+BackgroundMesh::TetRecord BackgroundMesh::makeTetRecord(const std::array<int, 4>& tet,
+  const std::array<int, 4>& neighbours, const std::vector<int>& internalPoint) const
 {
-  TetRecord record{ tet, neighbours, mesh_.points[static_cast<std::size_t>(tet[0])], {}, false };
+  TetRecord record{};
+  for (int i = 0; i < 4; ++i)
+  {
+    record.vertices[static_cast<std::size_t>(i)] =
+      internalPoint[static_cast<std::size_t>(tet[static_cast<std::size_t>(i)])];
+  }
+  record.neighbours = neighbours;
+  record.origin = mesh_.points[static_cast<std::size_t>(tet[0])];
   const Vec3& p0 = record.origin;
   const Vec3 e1 = mesh_.points[static_cast<std::size_t>(tet[1])] - p0;
   const Vec3 e2 = mesh_.points[static_cast<std::size_t>(tet[2])] - p0;
   const Vec3 e3 = mesh_.points[static_cast<std::size_t>(tet[3])] - p0;
   const Vec3 c23 = e2.cross(e3);
   const double volume = e1.dot(c23);
-  record.valid = std::abs(volume) > 0 && std::isfinite(volume);
-  if (record.valid)
+  if (std::abs(volume) > 0 && std::isfinite(volume))
   {
     const double inv = 1.0 / volume;
     record.rows = { c23 * inv, e3.cross(e1) * inv, e1.cross(e2) * inv };
+  }
+  else
+  {
+    record.rows[0][0] = std::numeric_limits<double>::quiet_NaN();
   }
   return record;
 }
@@ -281,7 +343,7 @@ BackgroundMesh::TetRecord BackgroundMesh::makeTetRecord(
 bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const
 {
   const TetRecord& record = tetRecords_[static_cast<std::size_t>(t)];
-  if (!record.valid)
+  if (!record.valid())
   {
     return false;
   }
@@ -293,11 +355,21 @@ bool BackgroundMesh::barycentric(int t, const Vec3& p, std::array<double, 4>& ba
   return true;
 }
 
-int BackgroundMesh::walk(const Vec3& p, int start, std::array<double, 4>& bary) const
+int BackgroundMesh::walk(
+  const Vec3& p, int start, std::array<double, 4>& bary, bool prefetchMetric) const
 {
   int t = start;
   for (int step = 0; step < kWalkStepCap; ++step)
   {
+    if (prefetchMetric)
+    {
+      // The tet found shares 3 vertices with the one before it: fetching every visited tet's
+      // point records now overlaps their cache misses with the rest of the walk.
+      for (int v : tetRecords_[static_cast<std::size_t>(t)].vertices)
+      {
+        prefetch(&pointRecords_[static_cast<std::size_t>(v)]);
+      }
+    }
     if (!barycentric(t, p, bary))
     {
       return -1;
@@ -388,6 +460,12 @@ PointLocation BackgroundMesh::nearestBoundary(const Vec3& p) const
 
 PointLocation BackgroundMesh::locate(const Vec3& p, int* hint, double snapTolerance) const
 {
+  return locate(p, hint, snapTolerance, false);
+}
+
+PointLocation BackgroundMesh::locate(
+  const Vec3& p, int* hint, double snapTolerance, bool prefetchMetric) const
+{
   PointLocation loc;
   if (mesh_.tets.empty())
   {
@@ -402,7 +480,7 @@ PointLocation BackgroundMesh::locate(const Vec3& p, int* hint, double snapTolera
   {
     start = seedTet(p);
   }
-  int t = start >= 0 ? walk(p, start, loc.bary) : -1;
+  int t = start >= 0 ? walk(p, start, loc.bary, prefetchMetric) : -1;
   if (t < 0)
   {
     t = searchTree(p, loc.bary);
@@ -469,7 +547,7 @@ Metric BackgroundMesh::expOfLogTensor(const Metric& logTensor)
 
 Metric BackgroundMesh::evaluate(const Vec3& p, int* hint) const
 {
-  return metricAt(locate(p, hint));
+  return metricAt(locate(p, hint, -1, true));
 }
 
 } // namespace metricalign

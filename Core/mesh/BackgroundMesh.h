@@ -16,6 +16,7 @@
 #include "metric/MetricField.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace metricalign
@@ -63,7 +64,7 @@ public:
   bool barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const;
 
 private:
-  int walk(const Vec3& p, int start, std::array<double, 4>& bary) const;
+  int walk(const Vec3& p, int start, std::array<double, 4>& bary, bool prefetchMetric) const;
   int searchTree(const Vec3& p, std::array<double, 4>& bary) const;
   PointLocation nearestBoundary(const Vec3& p) const;
   int seedTet(const Vec3& p) const;
@@ -71,24 +72,32 @@ private:
   void fillEmptySeeds();
   std::size_t gridCell(const Vec3& p) const;
 
-  /// Hot data packed so a walk step touches only its own tet's record (two cache lines): the
-  /// barycentric map is precomputed, b_k = rows[k] . (p - origin) for k = 1..3, so no vertex
-  /// coordinates are loaded while walking (random queries are bound by cache misses).
-  struct TetRecord
+  /// Hot data packed so a walk step touches only its own tet's record: the barycentric map is
+  /// precomputed, b_k = rows[k] . (p - origin) for k = 1..3, so no vertex coordinates are
+  /// loaded while walking (random queries are bound by cache misses). 128 bytes aligned on 64:
+  /// exactly two cache lines, which the CPU fetches as one pair. A zero-volume or non-finite
+  /// tet has a NaN rows[0][0] (a valid one never does: finite cross products over a finite
+  /// non-zero volume).
+  struct alignas(64) TetRecord
   {
-    std::array<int, 4> vertices;
+    std::array<int, 4> vertices; ///< internal point ids (pointRecords_ order)
     std::array<int, 4> neighbours;
-    Vec3 origin;               ///< vertex 0
-    std::array<Vec3, 3> rows;  ///< (e2 x e3, e3 x e1, e1 x e2) / volume
-    bool valid;                ///< false for zero-volume or non-finite tets
+    Vec3 origin;              ///< vertex 0
+    std::array<Vec3, 3> rows; ///< (e2 x e3, e3 x e1, e1 x e2) / volume
+    bool valid() const { return !std::isnan(rows[0][0]); }
   };
-  struct PointRecord
+  /// log M at a point (VTK order), one cache line per point. Points are stored along a Morton
+  /// curve of their positions, so the 4 records of a tet are usually close in memory.
+  struct alignas(64) PointRecord
   {
-    Vec3 x;
-    std::array<double, 6> log; ///< log M at the point, VTK order
+    std::array<double, 6> log;
   };
   static Metric expOfLogTensor(const Metric& logTensor);
-  TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const;
+  TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours,
+    const std::vector<int>& internalPoint) const;
+  /// Internal point id of every mesh point (Morton order of the positions).
+  std::vector<int> mortonPointOrder() const;
+  PointLocation locate(const Vec3& p, int* hint, double snapTolerance, bool prefetchMetric) const;
 
   TetMesh mesh_;
   std::vector<Metric> metrics_;

@@ -2,6 +2,7 @@
 
 #include "quality/ChunkedParallel.h"
 #include "quality/EdgeAlignment.h"
+#include "quality/HugePages.h"
 #include "quality/Statistic.h"
 #include "quality/SymmetricSpectrum.h"
 #include "quality/TetQuality.h"
@@ -65,7 +66,8 @@ void validate(const std::vector<Vec3>& points, const std::vector<Metric>& metric
 std::vector<PointRecord> computePointRecords(const std::vector<Vec3>& points,
   const std::vector<Metric>& metrics, int threads, ProgressObserver& progress)
 {
-  std::vector<PointRecord> records(points.size());
+  std::vector<PointRecord> records;
+  resizeLarge(records, points.size());
   parallelChunks(points.size(), kChunk, threads, { progress, 0.0, 0.1, "point metrics" },
     [&](std::size_t first, std::size_t last) {
       for (std::size_t i = first; i < last; ++i)
@@ -85,38 +87,61 @@ EdgeMeasures computeEdgeMeasures(const std::vector<PointRecord>& pts, const Mesh
 {
   const std::size_t n = topology.edges.size();
   EdgeMeasures m;
-  m.length.resize(n);
-  m.alignmentDeg.resize(n);
+  resizeLarge(m.length, n);
+  resizeLarge(m.alignmentDeg, n);
   const double logTie = std::log(options.eigenvalueTieRatio);
   parallelChunks(n, kChunk, threads, { progress, 0.2, 0.6, "edge measures" },
     [&](std::size_t first, std::size_t last) {
-      for (std::size_t e = first; e < last; ++e)
+      // Edges in small groups: the spectra (a long chain of dependent divisions and square
+      // roots each) of a group are independent, so the CPU overlaps them.
+      constexpr std::size_t kGroup = 4;
+      for (std::size_t e0 = first; e0 < last; e0 += kGroup)
       {
-        const PointRecord& a = pts[topology.edges[e][0]];
-        const PointRecord& b = pts[topology.edges[e][1]];
-        const Vec3 v = b.position - a.position;
-        m.length[e] = edgeLengthFromEnds(std::sqrt(std::max(0.0, quadraticForm(a.metric, v))),
-          std::sqrt(std::max(0.0, quadraticForm(b.metric, v))));
-        Metric meanLog;
-        for (int k = 0; k < 6; ++k)
+        const std::size_t count = std::min(kGroup, last - e0);
+        ShiftedSpectrum spectra[kGroup];
+        Vec3 v[kGroup];
+        for (std::size_t k = 0; k < count; ++k)
         {
-          meanLog[k] = 0.5 * (a.logMetric[k] + b.logMetric[k]);
+          const std::size_t e = e0 + k;
+          const PointRecord& a = pts[topology.edges[e][0]];
+          const PointRecord& b = pts[topology.edges[e][1]];
+          v[k] = b.position - a.position;
+          m.length[e] = edgeLengthFromEnds(std::sqrt(std::max(0.0, quadraticForm(a.metric, v[k]))),
+            std::sqrt(std::max(0.0, quadraticForm(b.metric, v[k]))));
+          Metric meanLog;
+          for (int i = 0; i < 6; ++i)
+          {
+            meanLog[i] = 0.5 * (a.logMetric[i] + b.logMetric[i]);
+          }
+          spectra[k] = shiftedSpectrum(meanLog);
         }
-        m.alignmentDeg[e] = alignmentAngleDegFromSpectrum(shiftedSpectrum(meanLog), v, logTie);
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          m.alignmentDeg[e0 + k] = alignmentAngleDegFromSpectrum(spectra[k], v[k], logTie);
+        }
       }
     });
   return m;
 }
 
-/// Everything a cell needs from its 4 vertices and 6 edges.
-void computeCell(std::size_t t, const std::vector<PointRecord>& pts, const std::array<int, 4>& tet,
-  const std::array<int, 6>& edgeIds, const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
+/// What a cell needs from its 4 vertices: edge vectors, volume and the metrics.
+struct CellGeometry
+{
+  std::array<Vec3, 6> d;
+  double volume;
+  double sqrtDetSum;
+  const PointRecord* largest;
+  /// Shifted spectrum and exp coefficients of the mean log of the 4 vertex metrics.
+  ExpQuadraticForm meanForm;
+};
+
+void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& tet, CellGeometry& g)
 {
   const PointRecord* r[4] = { &pts[tet[0]], &pts[tet[1]], &pts[tet[2]], &pts[tet[3]] };
   const std::array<Vec3, 4> p{ { r[0]->position, r[1]->position, r[2]->position, r[3]->position } };
-  const std::array<Vec3, 6> d = tetEdgeVectors(p);
+  g.d = tetEdgeVectors(p);
   // Same arithmetic as tetVolume(): (p1 - p0) . ((p2 - p0) x (p3 - p0)) / 6.
-  const double volume = d[0].dot(d[1].cross(d[2])) / 6.0;
+  g.volume = g.d[0].dot(g.d[1].cross(g.d[2])) / 6.0;
   int largest = 0;
   double sqrtDetSum = r[0]->sqrtDet;
   Metric meanLog = r[0]->logMetric;
@@ -130,25 +155,34 @@ void computeCell(std::size_t t, const std::vector<PointRecord>& pts, const std::
       meanLog[k] += r[i]->logMetric[k];
     }
   }
-  std::array<double, 6> lm;
-  for (int e = 0; e < 6; ++e)
-  {
-    lm[e] = quadraticForm(r[largest]->metric, d[e]);
-  }
-  c.meanRatio[t] = meanRatio(volume, r[largest]->sqrtDet, lm);
+  g.largest = r[largest];
+  g.sqrtDetSum = sqrtDetSum;
   for (int k = 0; k < 6; ++k)
   {
     meanLog[k] *= 0.25;
   }
+  g.meanForm = expQuadraticForm(meanLog);
+}
+
+/// The cell's measures from its geometry and its 6 edges' measures.
+void finishCell(std::size_t t, const CellGeometry& g, const std::array<int, 6>& edgeIds,
+  const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
+{
+  std::array<double, 6> lm;
+  for (int e = 0; e < 6; ++e)
+  {
+    lm[e] = quadraticForm(g.largest->metric, g.d[e]);
+  }
+  c.meanRatio[t] = meanRatio(g.volume, g.largest->sqrtDet, lm);
   // Angles are scale-free: exp(B) of the shifted mean log stands for the cell-mean metric.
-  const Metric cellMetric = expOfShifted(expQuadraticForm(meanLog));
+  const Metric cellMetric = expOfShifted(g.meanForm);
   std::array<double, 6> l2;
   for (int e = 0; e < 6; ++e)
   {
-    l2[e] = quadraticForm(cellMetric, d[e]);
+    l2[e] = quadraticForm(cellMetric, g.d[e]);
   }
   c.orthogonalityDeviationDeg[t] = orthogonalityDeviationDeg(l2);
-  c.metricVolume[t] = volume * 0.25 * sqrtDetSum;
+  c.metricVolume[t] = g.volume * 0.25 * g.sqrtDetSum;
 
   double lmin = std::numeric_limits<double>::infinity();
   double lmax = -lmin;
@@ -185,14 +219,26 @@ CellQuality computeCells(const std::vector<PointRecord>& pts,
   for (auto* a : { &c.meanRatio, &c.edgeLengthMin, &c.edgeLengthMax, &c.metricVolume,
          &c.alignmentMeanDeg, &c.alignmentMaxDeg, &c.orthogonalityDeviationDeg })
   {
-    a->resize(n);
+    resizeLarge(*a, n);
   }
-  c.alignedEdgeCount.resize(n);
+  resizeLarge(c.alignedEdgeCount, n);
   parallelChunks(n, kChunk, threads, { progress, 0.6, 0.9, "cell measures" },
     [&](std::size_t first, std::size_t last) {
-      for (std::size_t t = first; t < last; ++t)
+      // Cells in small groups: the gathers (cache misses) and spectra (dependent divisions)
+      // of a group are independent, so the CPU overlaps them.
+      constexpr std::size_t kGroup = 4;
+      CellGeometry g[kGroup];
+      for (std::size_t t0 = first; t0 < last; t0 += kGroup)
       {
-        computeCell(t, pts, tets[t], topology.tetEdges[t], em, options.alignedAngleDeg, c);
+        const std::size_t count = std::min(kGroup, last - t0);
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          gatherCell(pts, tets[t0 + k], g[k]);
+        }
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          finishCell(t0 + k, g[k], topology.tetEdges[t0 + k], em, options.alignedAngleDeg, c);
+        }
       }
     });
   return c;

@@ -1,9 +1,12 @@
 // Background mesh figures: tetrahedralisation, face adjacency and construction on a
 // ~1M-tet mesh, then metric queries per second with and without hints.
-// Usage: bench_background_mesh [cells per axis = 55] [queries = 1000000]
+// Usage: bench_background_mesh [cells per axis = 55] [queries = 1000000] [repeats = 5]
+// Query figures are the best of the repeats, from the calling thread's CPU time
+// (CLOCK_THREAD_CPUTIME_ID: the single-core cost on a shared machine) and from wall time.
 #include "mesh/BackgroundMesh.h"
 #include "mesh/CellTetrahedralizer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +14,7 @@
 #include <ctime>
 #include <random>
 #include <thread>
+#include <time.h>
 #include <vector>
 
 using namespace metricalign;
@@ -29,6 +33,13 @@ double cpuSeconds()
   return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 }
 
+double threadCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 Metric field(const Vec3& p)
 {
   const Mat3 R = Eigen::AngleAxisd(3.0 * p.x(), Vec3(0, 0, 1)).toRotationMatrix();
@@ -41,6 +52,7 @@ int main(int argc, char** argv)
 {
   const int n = argc > 1 ? std::atoi(argv[1]) : 55;
   const std::size_t queries = argc > 2 ? static_cast<std::size_t>(std::atoll(argv[2])) : 1000000;
+  const int repeats = argc > 3 ? std::max(1, std::atoi(argv[3])) : 5;
   const double h = 1.0 / n;
   std::vector<Vec3> points;
   const auto id = [&](int i, int j, int k)
@@ -115,24 +127,30 @@ int main(int argc, char** argv)
   double checksum = 0;
   const auto run = [&](const char* what, const std::vector<Vec3>& pts, bool hinted, bool metric)
   {
-    int hint = -1;
-    const auto start = std::chrono::steady_clock::now();
-    const double cpuStart = cpuSeconds();
-    for (const Vec3& p : pts)
+    double bestWall = 1e300;
+    double bestCpu = 1e300;
+    for (int rep = 0; rep < repeats; ++rep)
     {
-      if (metric)
+      int hint = -1;
+      const auto start = std::chrono::steady_clock::now();
+      const double cpuStart = threadCpuSeconds();
+      for (const Vec3& p : pts)
       {
-        checksum += bg.evaluate(p, hinted ? &hint : nullptr)[0];
+        if (metric)
+        {
+          checksum += bg.evaluate(p, hinted ? &hint : nullptr)[0];
+        }
+        else
+        {
+          checksum += bg.locate(p, hinted ? &hint : nullptr).bary[0];
+        }
       }
-      else
-      {
-        checksum += bg.locate(p, hinted ? &hint : nullptr).bary[0];
-      }
+      bestWall = std::min(bestWall, seconds(start));
+      bestCpu = std::min(bestCpu, threadCpuSeconds() - cpuStart);
     }
-    const double s = seconds(start);
-    const double cpu = cpuSeconds() - cpuStart;
-    std::printf("%-44s %10.0f queries/s CPU (%.0f ns each; wall %.0f ns)\n", what, pts.size() / cpu,
-      1e9 * cpu / pts.size(), 1e9 * s / pts.size());
+    std::printf("%-44s %10.0f queries/s thread-CPU (%.0f ns each; wall %10.0f /s, %.0f ns)\n",
+      what, pts.size() / bestCpu, 1e9 * bestCpu / pts.size(), pts.size() / bestWall,
+      1e9 * bestWall / pts.size());
   };
   run("locate, random points, no hint", random, false, false);
   run("metric, random points, no hint", random, false, true);
@@ -144,27 +162,31 @@ int main(int argc, char** argv)
   // Queries are const and thread-safe: the same random metric queries on 2 threads (wall time).
   {
     const int threads = 2;
-    std::vector<double> sums(threads, 0.0);
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<std::thread> pool;
-    for (int k = 0; k < threads; ++k)
+    double best = 1e300;
+    for (int rep = 0; rep < repeats; ++rep)
     {
-      pool.emplace_back([&, k]() {
-        for (std::size_t i = k; i < random.size(); i += threads)
-        {
-          sums[k] += bg.evaluate(random[i], nullptr)[0];
-        }
-      });
+      std::vector<double> sums(threads, 0.0);
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<std::thread> pool;
+      for (int k = 0; k < threads; ++k)
+      {
+        pool.emplace_back([&, k]() {
+          for (std::size_t i = k; i < random.size(); i += threads)
+          {
+            sums[k] += bg.evaluate(random[i], nullptr)[0];
+          }
+        });
+      }
+      for (auto& t : pool)
+      {
+        t.join();
+      }
+      best = std::min(best, seconds(start));
+      checksum += sums[0] + sums[1];
     }
-    for (auto& t : pool)
-    {
-      t.join();
-    }
-    const double s = seconds(start);
-    checksum += sums[0] + sums[1];
-    std::printf("%-44s %10.0f queries/s wall (%d threads)\n", "metric, random points, no hint",
-      random.size() / s, threads);
+    std::printf("%-44s %10.0f queries/s wall (%d threads, best of %d)\n",
+      "metric, random points, no hint", random.size() / best, threads, repeats);
   }
-  std::printf("(checksum %g)\n", checksum);
+  std::printf("(checksum %.17g)\n", checksum);
   return 0;
 }

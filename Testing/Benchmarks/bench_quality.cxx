@@ -1,6 +1,12 @@
 // Throughput of computeMeshQuality on a ~1M-tet grid (55^3 hexes, 6 tets each) carrying the
 // polar-1 metric (UGAWG, h0 = 0.001), for 1 and 2 threads. Prints figures; asserts nothing
 // about speed, only that the 1- and 2-thread results agree.
+// Usage: bench_quality [hexes per axis = 55] [repeats = 5] [dump file]
+// The dump file (optional) receives the 1-thread per-cell and per-edge arrays as raw doubles,
+// for comparing two builds' outputs.
+// Figures per thread count, best of the repeats: wall time, process CPU time and the calling
+// thread's CPU time (CLOCK_THREAD_CPUTIME_ID). On a shared machine wall time includes other
+// processes' slices; for threads=1 the thread CPU time is the single-core cost.
 #include "quality/MeshQuality.h"
 #include "quality/QualityJson.h"
 
@@ -8,12 +14,21 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <ctime>
+#include <time.h>
 
 using namespace metricalign;
 
 namespace
 {
+
+double threadCpuSeconds()
+{
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 Metric polar1(const Vec3& p)
 {
@@ -55,12 +70,28 @@ void buildGrid(int n, std::vector<Vec3>& points, std::vector<std::array<int, 4>>
         }
 }
 
+/// Raw doubles: every per-cell array, then every per-edge array (counts as doubles).
+void dump(const MeshQualityResult& r, const char* path)
+{
+  std::ofstream out(path, std::ios::binary);
+  const auto write = [&](const std::vector<double>& v)
+  { out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double))); };
+  const CellQuality& c = r.cells;
+  for (const auto* a : { &c.meanRatio, &c.edgeLengthMin, &c.edgeLengthMax, &c.metricVolume,
+         &c.alignmentMeanDeg, &c.alignmentMaxDeg, &c.orthogonalityDeviationDeg, &r.edges.length,
+         &r.edges.alignmentDeg })
+  {
+    write(*a);
+  }
+  write(std::vector<double>(c.alignedEdgeCount.begin(), c.alignedEdgeCount.end()));
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   const int n = argc > 1 ? std::atoi(argv[1]) : 55;
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 5;
   std::vector<Vec3> points;
   std::vector<std::array<int, 4>> tets;
   buildGrid(n, points, tets);
@@ -78,26 +109,35 @@ int main(int argc, char** argv)
     options.threads = threads;
     double best = 1e300;
     double bestCpu = 1e300;
+    double bestThread = 1e300;
     MeshQualityResult r;
     for (int rep = 0; rep < repeats; ++rep)
     {
       NullProgress progress;
       const auto start = std::chrono::steady_clock::now();
       const std::clock_t cpuStart = std::clock();
+      const double threadStart = threadCpuSeconds();
       r = computeMeshQuality(points, tets, metrics, options, progress);
+      bestThread = std::min(bestThread, threadCpuSeconds() - threadStart);
       bestCpu = std::min(bestCpu, double(std::clock() - cpuStart) / CLOCKS_PER_SEC);
       best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
     // CPU time is printed too: on a shared machine wall time includes other processes' slices.
     std::printf("threads=%d: best of %d: wall %.3f s = %.2f M tets/s, process CPU %.3f s "
-                "(%.2f M tets/CPU-s)\n  last run stages: points %.3f, edge extraction %.3f, "
+                "(%.2f M tets/CPU-s), calling thread CPU %.3f s (%.2f M tets/thread-CPU-s)\n"
+                "  last run stages (wall): points %.3f, edge extraction %.3f, "
                 "edges %.3f, cells %.3f, summary %.3f s; %zu edges\n",
       threads, repeats, best, tets.size() / best * 1e-6, bestCpu, tets.size() / bestCpu * 1e-6,
+      bestThread, tets.size() / bestThread * 1e-6,
       r.timings.points, r.timings.edgeExtraction,
       r.timings.edges, r.timings.cells, r.timings.summary, r.summary.edges);
     if (threads == 1)
     {
       reference = r;
+      if (argc > 3)
+      {
+        dump(r, argv[3]);
+      }
       std::printf("%s", toJson(r.summary).c_str());
     }
     else
