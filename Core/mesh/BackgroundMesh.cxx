@@ -140,6 +140,23 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
   {
     tetRecords_[t] = makeTetRecord(mesh_.tets[t], neighbours_[t], internalPoint);
   }
+  resizeLarge(across_, mesh_.tets.size());
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    for (std::size_t f = 0; f < 4; ++f)
+    {
+      across_[t][f] = -1;
+      const int n = neighbours_[t][f];
+      for (int v : n >= 0 ? mesh_.tets[static_cast<std::size_t>(n)] : std::array<int, 4>{ { -1, -1, -1, -1 } })
+      {
+        const auto& own = mesh_.tets[t];
+        if (v >= 0 && std::find(own.begin(), own.end(), v) == own.end())
+        {
+          across_[t][f] = internalPoint[static_cast<std::size_t>(v)];
+        }
+      }
+    }
+  }
 
   // Boxes slightly inflated so points on a face are inside the box of both of its tets.
   const Vec3 pad = Vec3::Constant(1e-10 * diagonal_);
@@ -363,11 +380,15 @@ int BackgroundMesh::walk(
   {
     if (prefetchMetric)
     {
-      // The tet found shares 3 vertices with the one before it: fetching every visited tet's
-      // point records now overlaps their cache misses with the rest of the walk.
-      for (int v : tetRecords_[static_cast<std::size_t>(t)].vertices)
+      // The metric needs the found tet's point records: ask for them as soon as the ids are
+      // known (after a step, 3 are the previous tet's and the 4th comes from across_).
+      prefetch(&across_[static_cast<std::size_t>(t)]);
+      if (step == 0)
       {
-        prefetch(&pointRecords_[static_cast<std::size_t>(v)]);
+        for (int v : tetRecords_[static_cast<std::size_t>(t)].vertices)
+        {
+          prefetch(&pointRecords_[static_cast<std::size_t>(v)]);
+        }
       }
     }
     if (!barycentric(t, p, bary))
@@ -383,6 +404,11 @@ int BackgroundMesh::walk(
     if (bary[static_cast<std::size_t>(exit)] >= -kBaryTolerance)
     {
       return t;
+    }
+    if (prefetchMetric)
+    {
+      const int v = across_[static_cast<std::size_t>(t)][static_cast<std::size_t>(exit)];
+      prefetch(&pointRecords_[static_cast<std::size_t>(std::max(v, 0))]);
     }
     t = tetRecords_[static_cast<std::size_t>(t)].neighbours[static_cast<std::size_t>(exit)];
     if (t < 0)

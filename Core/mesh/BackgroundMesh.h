@@ -104,6 +104,10 @@ private:
   std::vector<std::array<int, 4>> neighbours_;
   std::vector<TetRecord> tetRecords_;
   std::vector<PointRecord> pointRecords_;
+  /// Per tet and local face f: internal id of the vertex of neighbour f opposite the shared
+  /// face (-1 on the boundary). A walk stepping through f knows the next tet's 4 vertices
+  /// before its record arrives, so the metric's point records are fetched in parallel with it.
+  std::vector<std::array<int, 4>> across_;
   /// Boundary faces as (tet, local face).
   std::vector<std::array<int, 2>> boundary_;
   BoxTree tetTree_;
