@@ -1,6 +1,7 @@
 #include "mesh/BackgroundMesh.h"
 
 #include "quality/HugePages.h"
+#include "quality/Prefetch.h"
 #include "quality/SymmetricSpectrum.h"
 
 #include <algorithm>
@@ -90,16 +91,6 @@ std::uint64_t spreadBits(std::uint64_t x)
   x = (x | x << 4) & 0x10c30c30c30c30c3ULL;
   x = (x | x << 2) & 0x1249249249249249ULL;
   return x;
-}
-
-/// Asks for the cache line at address a ahead of its use (no-op where unsupported).
-inline void prefetch(const void* a)
-{
-#if defined(__GNUC__) || defined(__clang__)
-  __builtin_prefetch(a);
-#else
-  (void)a;
-#endif
 }
 
 } // namespace
@@ -382,12 +373,12 @@ int BackgroundMesh::walk(
     {
       // The metric needs the found tet's point records: ask for them as soon as the ids are
       // known (after a step, 3 are the previous tet's and the 4th comes from across_).
-      prefetch(&across_[static_cast<std::size_t>(t)]);
+      prefetchLine(&across_[static_cast<std::size_t>(t)]);
       if (step == 0)
       {
         for (int v : tetRecords_[static_cast<std::size_t>(t)].vertices)
         {
-          prefetch(&pointRecords_[static_cast<std::size_t>(v)]);
+          prefetchLine(&pointRecords_[static_cast<std::size_t>(v)]);
         }
       }
     }
@@ -408,7 +399,7 @@ int BackgroundMesh::walk(
     if (prefetchMetric)
     {
       const int v = across_[static_cast<std::size_t>(t)][static_cast<std::size_t>(exit)];
-      prefetch(&pointRecords_[static_cast<std::size_t>(std::max(v, 0))]);
+      prefetchLine(&pointRecords_[static_cast<std::size_t>(std::max(v, 0))]);
     }
     t = tetRecords_[static_cast<std::size_t>(t)].neighbours[static_cast<std::size_t>(exit)];
     if (t < 0)

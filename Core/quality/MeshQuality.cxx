@@ -3,6 +3,7 @@
 #include "quality/ChunkedParallel.h"
 #include "quality/EdgeAlignment.h"
 #include "quality/HugePages.h"
+#include "quality/Prefetch.h"
 #include "quality/Statistic.h"
 #include "quality/SymmetricSpectrum.h"
 #include "quality/TetQuality.h"
@@ -94,11 +95,11 @@ EdgeMeasures computeEdgeMeasures(const std::vector<PointRecord>& pts, const Mesh
     [&](std::size_t first, std::size_t last) {
       // Edges in small groups: the spectra (a long chain of dependent divisions and square
       // roots each) of a group are independent, so the CPU overlaps them.
-      constexpr std::size_t kGroup = 4;
+      constexpr std::size_t kGroup = kSpectrumBatch;
       for (std::size_t e0 = first; e0 < last; e0 += kGroup)
       {
         const std::size_t count = std::min(kGroup, last - e0);
-        ShiftedSpectrum spectra[kGroup];
+        Metric meanLog[kGroup];
         Vec3 v[kGroup];
         for (std::size_t k = 0; k < count; ++k)
         {
@@ -108,13 +109,13 @@ EdgeMeasures computeEdgeMeasures(const std::vector<PointRecord>& pts, const Mesh
           v[k] = b.position - a.position;
           m.length[e] = edgeLengthFromEnds(std::sqrt(std::max(0.0, quadraticForm(a.metric, v[k]))),
             std::sqrt(std::max(0.0, quadraticForm(b.metric, v[k]))));
-          Metric meanLog;
           for (int i = 0; i < 6; ++i)
           {
-            meanLog[i] = 0.5 * (a.logMetric[i] + b.logMetric[i]);
+            meanLog[k][i] = 0.5 * (a.logMetric[i] + b.logMetric[i]);
           }
-          spectra[k] = shiftedSpectrum(meanLog);
         }
+        ShiftedSpectrum spectra[kGroup];
+        shiftedSpectra(meanLog, static_cast<int>(count), spectra);
         for (std::size_t k = 0; k < count; ++k)
         {
           m.alignmentDeg[e0 + k] = alignmentAngleDegFromSpectrum(spectra[k], v[k], logTie);
@@ -131,8 +132,8 @@ struct CellGeometry
   double volume;
   double sqrtDetSum;
   const PointRecord* largest;
-  /// Shifted spectrum and exp coefficients of the mean log of the 4 vertex metrics.
-  ExpQuadraticForm meanForm;
+  /// Mean log of the 4 vertex metrics.
+  Metric meanLog;
 };
 
 void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& tet, CellGeometry& g)
@@ -161,12 +162,12 @@ void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& t
   {
     meanLog[k] *= 0.25;
   }
-  g.meanForm = expQuadraticForm(meanLog);
+  g.meanLog = meanLog;
 }
 
 /// The cell's measures from its geometry and its 6 edges' measures.
-void finishCell(std::size_t t, const CellGeometry& g, const std::array<int, 6>& edgeIds,
-  const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
+void finishCell(std::size_t t, const CellGeometry& g, const ShiftedSpectrum& meanSpectrum,
+  const std::array<int, 6>& edgeIds, const EdgeMeasures& em, double alignedAngleDeg, CellQuality& c)
 {
   std::array<double, 6> lm;
   for (int e = 0; e < 6; ++e)
@@ -175,7 +176,7 @@ void finishCell(std::size_t t, const CellGeometry& g, const std::array<int, 6>& 
   }
   c.meanRatio[t] = meanRatio(g.volume, g.largest->sqrtDet, lm);
   // Angles are scale-free: exp(B) of the shifted mean log stands for the cell-mean metric.
-  const Metric cellMetric = expOfShifted(g.meanForm);
+  const Metric cellMetric = expOfShifted(expQuadraticForm(meanSpectrum));
   std::array<double, 6> l2;
   for (int e = 0; e < 6; ++e)
   {
@@ -226,18 +227,42 @@ CellQuality computeCells(const std::vector<PointRecord>& pts,
     [&](std::size_t first, std::size_t last) {
       // Cells in small groups: the gathers (cache misses) and spectra (dependent divisions)
       // of a group are independent, so the CPU overlaps them.
-      constexpr std::size_t kGroup = 4;
+      constexpr std::size_t kGroup = kSpectrumBatch;
       CellGeometry g[kGroup];
+      Metric meanLog[kGroup];
+      ShiftedSpectrum spectra[kGroup];
       for (std::size_t t0 = first; t0 < last; t0 += kGroup)
       {
         const std::size_t count = std::min(kGroup, last - t0);
-        for (std::size_t k = 0; k < count; ++k)
+        // The next group's point records and this group's edge measures are gathers from far
+        // apart (edges are numbered by their smaller vertex): start their misses now, so they
+        // overlap this group's arithmetic.
+        for (std::size_t t = t0 + kGroup; t < std::min(last, t0 + 2 * kGroup); ++t)
         {
-          gatherCell(pts, tets[t0 + k], g[k]);
+          for (int v : tets[t])
+          {
+            prefetchLine(&pts[v]);
+            prefetchLine(&pts[v].logMetric);
+          }
         }
         for (std::size_t k = 0; k < count; ++k)
         {
-          finishCell(t0 + k, g[k], topology.tetEdges[t0 + k], em, options.alignedAngleDeg, c);
+          for (int id : topology.tetEdges[t0 + k])
+          {
+            prefetchLine(&em.length[id]);
+            prefetchLine(&em.alignmentDeg[id]);
+          }
+        }
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          gatherCell(pts, tets[t0 + k], g[k]);
+          meanLog[k] = g[k].meanLog;
+        }
+        shiftedSpectra(meanLog, static_cast<int>(count), spectra);
+        for (std::size_t k = 0; k < count; ++k)
+        {
+          finishCell(t0 + k, g[k], spectra[k], topology.tetEdges[t0 + k], em,
+            options.alignedAngleDeg, c);
         }
       }
     });

@@ -45,7 +45,82 @@ Vec3 traceFreeEigenvalues(const Metric& b)
   return Vec3(largest, std::clamp(middle, smallest, largest), smallest);
 }
 
+/// traceFreeEigenvalues() of kSpectrumBatch tensors, lane by lane with the same operations in
+/// the same order (so the same roundings); lanes whose p2 is not positive give 0 at the end
+/// instead of returning early.
+void traceFreeEigenvaluesBatch(const double (&b)[6][kSpectrumBatch], Vec3* out, int n)
+{
+  constexpr int L = kSpectrumBatch;
+  double p2[L], p[L], r[L], ra[L], x[L];
+  for (int l = 0; l < L; ++l)
+  {
+    const double offDiagonal = b[3][l] * b[3][l] + b[4][l] * b[4][l] + b[5][l] * b[5][l];
+    p2[l] = (b[0][l] * b[0][l] + b[1][l] * b[1][l] + b[2][l] * b[2][l] + 2.0 * offDiagonal) / 6.0;
+  }
+  for (int l = 0; l < L; ++l)
+  {
+    p[l] = std::sqrt(p2[l] > 0.0 ? p2[l] : 1.0);
+  }
+  for (int l = 0; l < L; ++l)
+  {
+    const double det = b[0][l] * (b[1][l] * b[2][l] - b[4][l] * b[4][l]) -
+      b[3][l] * (b[3][l] * b[2][l] - b[4][l] * b[5][l]) + b[5][l] * (b[3][l] * b[4][l] - b[1][l] * b[5][l]);
+    r[l] = std::clamp(det / (2.0 * p2[l] * p[l]), -1.0, 1.0);
+    ra[l] = std::abs(r[l]);
+    x[l] = 1.7320508075688772 + ra[l] * (0.3263 - 0.0591 * ra[l]);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int l = 0; l < L; ++l)
+    {
+      const double x2 = x[l] * x[l];
+      x[l] -= (x[l] * (x2 - 3.0) - 2.0 * ra[l]) / (3.0 * (x2 - 1.0));
+    }
+  }
+  for (int l = 0; l < n; ++l)
+  {
+    if (!(p2[l] > 0.0))
+    {
+      out[l] = Vec3::Zero();
+      continue;
+    }
+    const double root = std::sqrt(std::max(0.0, 12.0 - 3.0 * x[l] * x[l]));
+    const double low = -0.5 * (x[l] + root);
+    const double mid = 0.5 * (root - x[l]);
+    const bool flip = r[l] < 0.0;
+    const double largest = p[l] * (flip ? -low : x[l]);
+    const double smallest = p[l] * (flip ? -x[l] : low);
+    const double middle = p[l] * (flip ? -mid : mid);
+    out[l] = Vec3(largest, std::clamp(middle, smallest, largest), smallest);
+  }
+}
+
 } // namespace
+
+void shiftedSpectra(const Metric* s, int n, ShiftedSpectrum* out)
+{
+  double b[6][kSpectrumBatch] = {};
+  for (int l = 0; l < n; ++l)
+  {
+    ShiftedSpectrum& sp = out[l];
+    sp.tau = (s[l][0] + s[l][1] + s[l][2]) / 3.0;
+    sp.b = s[l];
+    for (int i = 0; i < 3; ++i)
+    {
+      sp.b[i] -= sp.tau;
+    }
+    for (int k = 0; k < 6; ++k)
+    {
+      b[k][l] = sp.b[k];
+    }
+  }
+  Vec3 mu[kSpectrumBatch];
+  traceFreeEigenvaluesBatch(b, mu, n);
+  for (int l = 0; l < n; ++l)
+  {
+    out[l].mu = mu[l];
+  }
+}
 
 Vec3 symmetricEigenvalues(const Metric& s)
 {
@@ -89,8 +164,13 @@ double expDividedDifference(double a, double b)
 
 ExpQuadraticForm expQuadraticForm(const Metric& s)
 {
+  return expQuadraticForm(shiftedSpectrum(s));
+}
+
+ExpQuadraticForm expQuadraticForm(const ShiftedSpectrum& spectrum)
+{
   ExpQuadraticForm q;
-  q.spectrum = shiftedSpectrum(s);
+  q.spectrum = spectrum;
   const Vec3& mu = q.spectrum.mu;
   const double e0 = std::exp(mu[0]);
   const double e1 = std::exp(mu[1]);

@@ -41,6 +41,14 @@ struct ShiftedSpectrum
 
 ShiftedSpectrum shiftedSpectrum(const Metric& s);
 
+/// Largest batch of shiftedSpectra().
+constexpr int kSpectrumBatch = 4;
+
+/// out[i] = shiftedSpectrum(s[i]) for i < n <= kSpectrumBatch, bit for bit. The spectrum is a
+/// long chain of dependent divisions and square roots; a batch runs its chains side by side
+/// (interleaved, vectorised where the CPU allows), which is several times faster per tensor.
+void shiftedSpectra(const Metric* s, int n, ShiftedSpectrum* out);
+
 /// v -> v^T exp(B) v (= e^-tau v^T exp(S) v) for the tensor given to expQuadraticForm().
 struct ExpQuadraticForm
 {
@@ -52,6 +60,9 @@ struct ExpQuadraticForm
 };
 
 ExpQuadraticForm expQuadraticForm(const Metric& s);
+
+/// expQuadraticForm() of the tensor whose shifted spectrum is given (same result).
+ExpQuadraticForm expQuadraticForm(const ShiftedSpectrum& spectrum);
 
 /// exp(B) = c0 I + c1 B + c2 B^2 as a tensor (the Newton form expanded; same round-off order as
 /// ExpQuadraticForm, cheaper when many vectors are measured).
