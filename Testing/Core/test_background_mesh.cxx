@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <thread>
@@ -290,4 +291,55 @@ TEST(BackgroundMesh, RejectsMismatchedMetrics)
   const BackgroundMesh empty(TetMesh{}, {});
   EXPECT_EQ(empty.locate(Vec3(0, 0, 0)).tet, -1);
   expectMetricNear(empty.evaluate(Vec3(0, 0, 0), nullptr), Metric(), 0.0);
+}
+
+TEST(BackgroundMesh, PointNumberingIsInvisible)
+{
+  // Points are stored internally along a Morton curve: relabelling the input points (and the
+  // tets' references) must give bit-identical locations and metrics in the caller's ids.
+  const TetMesh mesh = unitCube(4);
+  TetMesh shuffled = mesh;
+  std::vector<int> label(mesh.points.size());
+  for (std::size_t i = 0; i < label.size(); ++i)
+    label[i] = static_cast<int>(i);
+  std::shuffle(label.begin(), label.end(), std::mt19937(3));
+  for (std::size_t i = 0; i < label.size(); ++i)
+    shuffled.points[static_cast<std::size_t>(label[i])] = mesh.points[i];
+  for (auto& tet : shuffled.tets)
+    for (int& v : tet)
+      v = label[static_cast<std::size_t>(v)];
+  const BackgroundMesh a = withMetric(mesh, linearLogMetric);
+  const BackgroundMesh b = withMetric(shuffled, linearLogMetric);
+  EXPECT_EQ(b.mesh().tets, shuffled.tets); // the caller's mesh is kept as given
+  std::mt19937 g(4);
+  std::uniform_real_distribution<double> u(-0.05, 1.05);
+  for (int s = 0; s < 500; ++s)
+  {
+    const Vec3 p(u(g), u(g), u(g));
+    const PointLocation la = a.locate(p);
+    const PointLocation lb = b.locate(p);
+    ASSERT_EQ(la.tet, lb.tet);
+    EXPECT_EQ(la.bary, lb.bary);
+    EXPECT_EQ(la.inside, lb.inside);
+    const Metric ma = a.evaluate(p, nullptr);
+    const Metric mb = b.evaluate(p, nullptr);
+    for (int k = 0; k < 6; ++k)
+      EXPECT_EQ(ma[k], mb[k]) << s << " component " << k;
+  }
+}
+
+TEST(BackgroundMesh, FlatTetHasNoBarycentricCoordinates)
+{
+  // A zero-volume tet (4 coplanar points) is marked invalid and skipped by queries.
+  TetMesh mesh = unitCube(1);
+  const std::size_t base = mesh.points.size();
+  for (const Vec3& p : { Vec3(2, 0, 0), Vec3(3, 0, 0), Vec3(2, 1, 0), Vec3(3, 1, 0) })
+    mesh.points.push_back(p);
+  const int b = static_cast<int>(base);
+  mesh.tets.push_back({ { b, b + 1, b + 2, b + 3 } });
+  const BackgroundMesh bg(mesh, std::vector<Metric>(mesh.points.size(), Metric()));
+  std::array<double, 4> bary{};
+  EXPECT_FALSE(bg.barycentric(static_cast<int>(mesh.tets.size()) - 1, Vec3(2.5, 0.5, 0), bary));
+  EXPECT_TRUE(bg.barycentric(0, Vec3(0.2, 0.2, 0.2), bary));
+  EXPECT_TRUE(bg.locate(Vec3(0.3, 0.4, 0.5)).inside);
 }

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 #include <string>
 #include <random>
 
@@ -201,4 +203,45 @@ TEST(SymmetricSpectrum, EigenvaluesAndExpForm)
   // Repeated eigenvalues use the confluent divided differences.
   const Metric t = Metric::fromEigen(Vec3(1.0, 1.0, 1.0), R);
   EXPECT_NEAR(expQuadraticForm(t)(v), v.squaredNorm(), 1e-12);
+}
+
+TEST(SymmetricSpectrum, BatchEqualsScalarBitForBit)
+{
+  // shiftedSpectra() must reproduce shiftedSpectrum() exactly (the quality results are
+  // compared bit for bit across versions), for every batch size and special tensors.
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  std::vector<Metric> tensors;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  tensors.push_back(Metric(0, 0, 0, 0, 0, 0));                // zero: p2 = 0
+  tensors.push_back(Metric(2, 2, 2, 0, 0, 0));                // multiple of I: B = 0
+  tensors.push_back(Metric(nan, 1, 1, 0, 0, 0));              // non-finite
+  tensors.push_back(Metric::fromEigen(Vec3(1, 1, -3), someRotation())); // double root, r < 0
+  tensors.push_back(Metric::fromEigen(Vec3(3, -1, -1), someRotation())); // double root, r > 0
+  for (int s = 0; s < 2000; ++s)
+  {
+    Vec3 ev(u(g), u(g), u(g));
+    if (s % 4 == 0)
+      ev[1] = ev[0];
+    const Mat3 R = Eigen::AngleAxisd(u(g), randomUnit(g)).toRotationMatrix();
+    tensors.push_back(Metric::fromEigen(ev, R));
+  }
+  const auto same = [](double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; };
+  for (int n = 1; n <= kSpectrumBatch; ++n)
+  {
+    for (std::size_t first = 0; first + n <= tensors.size(); first += n)
+    {
+      ShiftedSpectrum batch[kSpectrumBatch];
+      shiftedSpectra(&tensors[first], n, batch);
+      for (int l = 0; l < n; ++l)
+      {
+        const ShiftedSpectrum one = shiftedSpectrum(tensors[first + l]);
+        ASSERT_TRUE(same(batch[l].tau, one.tau)) << first + l;
+        for (int i = 0; i < 3; ++i)
+          ASSERT_TRUE(same(batch[l].mu[i], one.mu[i])) << first + l << " mu " << i;
+        for (int i = 0; i < 6; ++i)
+          ASSERT_TRUE(same(batch[l].b[i], one.b[i])) << first + l << " b " << i;
+      }
+    }
+  }
 }
