@@ -256,6 +256,16 @@ void BackgroundMesh::buildSeedGrid()
     }
   }
   fillEmptySeeds();
+  seedRing_.assign(seeds_.size(), std::array<int, 8>{ { -1, -1, -1, -1, -1, -1, -1, -1 } });
+  for (std::size_t cell = 0; cell < seeds_.size(); ++cell)
+  {
+    if (seeds_[cell] >= 0)
+    {
+      const TetRecord& seed = tetRecords_[static_cast<std::size_t>(seeds_[cell])];
+      std::copy(seed.neighbours.begin(), seed.neighbours.end(), seedRing_[cell].begin());
+      std::copy(seed.vertices.begin(), seed.vertices.end(), seedRing_[cell].begin() + 4);
+    }
+  }
 }
 
 void BackgroundMesh::fillEmptySeeds()
@@ -301,9 +311,34 @@ void BackgroundMesh::fillEmptySeeds()
   }
 }
 
-int BackgroundMesh::seedTet(const Vec3& p) const
+int BackgroundMesh::seedTet(const Vec3& p, bool prefetchMetric) const
 {
-  return seeds_.empty() ? -1 : seeds_[gridCell(p)];
+  if (seeds_.empty())
+  {
+    return -1;
+  }
+  const std::size_t cell = gridCell(p);
+  const std::array<int, 8>& ring = seedRing_[cell];
+  for (int i = 0; i < 4; ++i)
+  {
+    if (ring[static_cast<std::size_t>(i)] >= 0)
+    {
+      const TetRecord* record = &tetRecords_[static_cast<std::size_t>(ring[static_cast<std::size_t>(i)])];
+      prefetchLine(record);
+      prefetchLine(reinterpret_cast<const char*>(record) + 64);
+    }
+  }
+  if (prefetchMetric)
+  {
+    for (int i = 4; i < 8; ++i)
+    {
+      if (ring[static_cast<std::size_t>(i)] >= 0)
+      {
+        prefetchLine(&pointRecords_[static_cast<std::size_t>(ring[static_cast<std::size_t>(i)])]);
+      }
+    }
+  }
+  return seeds_[cell];
 }
 
 std::size_t BackgroundMesh::gridCell(const Vec3& p) const
@@ -495,7 +530,7 @@ PointLocation BackgroundMesh::locate(
     (p - tetRecords_[static_cast<std::size_t>(start)].origin).squaredNorm() >
       4.0 * gridCellDiagonal_ * gridCellDiagonal_)
   {
-    start = seedTet(p);
+    start = seedTet(p, prefetchMetric);
   }
   int t = start >= 0 ? walk(p, start, loc.bary, prefetchMetric) : -1;
   if (t < 0)

@@ -67,7 +67,9 @@ private:
   int walk(const Vec3& p, int start, std::array<double, 4>& bary, bool prefetchMetric) const;
   int searchTree(const Vec3& p, std::array<double, 4>& bary) const;
   PointLocation nearestBoundary(const Vec3& p) const;
-  int seedTet(const Vec3& p) const;
+  /// Seed tet of p's grid cell (-1 if none); starts fetching its neighbours' records and, if
+  /// prefetchMetric, its point records.
+  int seedTet(const Vec3& p, bool prefetchMetric) const;
   void buildSeedGrid();
   void fillEmptySeeds();
   std::size_t gridCell(const Vec3& p) const;
@@ -119,6 +121,10 @@ private:
   Vec3 gridScale_ = Vec3::Zero();
   double gridCellDiagonal_ = 0;
   std::vector<int> seeds_;
+  /// Per grid cell, the seed tet's 4 face neighbours and 4 (internal) vertices, copied here so
+  /// that their records are requested together with the seed's: a walk's second tet is one of
+  /// the neighbours, and a walk ending in the seed needs those point records (one miss less).
+  std::vector<std::array<int, 8>> seedRing_;
 };
 
 } // namespace metricalign
