@@ -9,6 +9,13 @@
 /// leaves the domain, cycles or exceeds its step cap, a bounding-box tree over the tets
 /// is queried. Points outside the mesh get the nearest point of the boundary surface.
 /// All queries are const and thread-safe.
+///
+/// Speed of random queries is bound by the chain of dependent cache misses (seed cell, tet
+/// records of the walk, point records). Internally, points are stored along a Morton curve (ids
+/// are mapped back: the public mesh(), tet ids and hints are the caller's), each seed cell
+/// carries its seed's neighbours and vertices, and each tet the vertex across each face, so
+/// most of the records a query needs are requested before their ids would otherwise be known.
+/// Extra memory: 16 bytes per tet and 32 per seed cell (about 4 tets per cell).
 #pragma once
 
 #include "mesh/BoxTree.h"

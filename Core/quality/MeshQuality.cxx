@@ -132,11 +132,11 @@ struct CellGeometry
   double volume;
   double sqrtDetSum;
   const PointRecord* largest;
-  /// Mean log of the 4 vertex metrics.
-  Metric meanLog;
 };
 
-void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& tet, CellGeometry& g)
+/// Geometry of the tet and the mean log of its 4 vertex metrics.
+void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& tet,
+  CellGeometry& g, Metric& meanLog)
 {
   const PointRecord* r[4] = { &pts[tet[0]], &pts[tet[1]], &pts[tet[2]], &pts[tet[3]] };
   const std::array<Vec3, 4> p{ { r[0]->position, r[1]->position, r[2]->position, r[3]->position } };
@@ -145,7 +145,7 @@ void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& t
   g.volume = g.d[0].dot(g.d[1].cross(g.d[2])) / 6.0;
   int largest = 0;
   double sqrtDetSum = r[0]->sqrtDet;
-  Metric meanLog = r[0]->logMetric;
+  meanLog = r[0]->logMetric;
   for (int i = 1; i < 4; ++i)
   {
     const double sd = r[i]->sqrtDet;
@@ -162,7 +162,6 @@ void gatherCell(const std::vector<PointRecord>& pts, const std::array<int, 4>& t
   {
     meanLog[k] *= 0.25;
   }
-  g.meanLog = meanLog;
 }
 
 /// The cell's measures from its geometry and its 6 edges' measures.
@@ -255,8 +254,7 @@ CellQuality computeCells(const std::vector<PointRecord>& pts,
         }
         for (std::size_t k = 0; k < count; ++k)
         {
-          gatherCell(pts, tets[t0 + k], g[k]);
-          meanLog[k] = g[k].meanLog;
+          gatherCell(pts, tets[t0 + k], g[k], meanLog[k]);
         }
         shiftedSpectra(meanLog, static_cast<int>(count), spectra);
         for (std::size_t k = 0; k < count; ++k)
