@@ -9,6 +9,13 @@
 /// leaves the domain, cycles or exceeds its step cap, a bounding-box tree over the tets
 /// is queried. Points outside the mesh get the nearest point of the boundary surface.
 /// All queries are const and thread-safe.
+///
+/// Speed of random queries is bound by the chain of dependent cache misses (seed cell, tet
+/// records of the walk, point records). Internally, points are stored along a Morton curve (ids
+/// are mapped back: the public mesh(), tet ids and hints are the caller's), each seed cell
+/// carries its seed's neighbours and vertices, and each tet the vertex across each face, so
+/// most of the records a query needs are requested before their ids would otherwise be known.
+/// Extra memory: 16 bytes per tet and 32 per seed cell (about 4 tets per cell).
 #pragma once
 
 #include "mesh/BoxTree.h"
@@ -16,6 +23,7 @@
 #include "metric/MetricField.h"
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace metricalign
@@ -63,38 +71,52 @@ public:
   bool barycentric(int t, const Vec3& p, std::array<double, 4>& bary) const;
 
 private:
-  int walk(const Vec3& p, int start, std::array<double, 4>& bary) const;
+  int walk(const Vec3& p, int start, std::array<double, 4>& bary, bool prefetchMetric) const;
   int searchTree(const Vec3& p, std::array<double, 4>& bary) const;
   PointLocation nearestBoundary(const Vec3& p) const;
-  int seedTet(const Vec3& p) const;
+  /// Seed tet of p's grid cell (-1 if none); starts fetching its neighbours' records and, if
+  /// prefetchMetric, its point records.
+  int seedTet(const Vec3& p, bool prefetchMetric) const;
   void buildSeedGrid();
   void fillEmptySeeds();
   std::size_t gridCell(const Vec3& p) const;
 
-  /// Hot data packed so a walk step touches only its own tet's record (two cache lines): the
-  /// barycentric map is precomputed, b_k = rows[k] . (p - origin) for k = 1..3, so no vertex
-  /// coordinates are loaded while walking (random queries are bound by cache misses).
-  struct TetRecord
+  /// Hot data packed so a walk step touches only its own tet's record: the barycentric map is
+  /// precomputed, b_k = rows[k] . (p - origin) for k = 1..3, so no vertex coordinates are
+  /// loaded while walking (random queries are bound by cache misses). 128 bytes aligned on 64:
+  /// exactly two cache lines, which the CPU fetches as one pair. A zero-volume or non-finite
+  /// tet has a NaN rows[0][0] (a valid one never does: finite cross products over a finite
+  /// non-zero volume).
+  struct alignas(64) TetRecord
   {
-    std::array<int, 4> vertices;
+    std::array<int, 4> vertices; ///< internal point ids (pointRecords_ order)
     std::array<int, 4> neighbours;
-    Vec3 origin;               ///< vertex 0
-    std::array<Vec3, 3> rows;  ///< (e2 x e3, e3 x e1, e1 x e2) / volume
-    bool valid;                ///< false for zero-volume or non-finite tets
+    Vec3 origin;              ///< vertex 0
+    std::array<Vec3, 3> rows; ///< (e2 x e3, e3 x e1, e1 x e2) / volume
+    bool valid() const { return !std::isnan(rows[0][0]); }
   };
-  struct PointRecord
+  /// log M at a point (VTK order), one cache line per point. Points are stored along a Morton
+  /// curve of their positions, so the 4 records of a tet are usually close in memory.
+  struct alignas(64) PointRecord
   {
-    Vec3 x;
-    std::array<double, 6> log; ///< log M at the point, VTK order
+    std::array<double, 6> log;
   };
   static Metric expOfLogTensor(const Metric& logTensor);
-  TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours) const;
+  TetRecord makeTetRecord(const std::array<int, 4>& tet, const std::array<int, 4>& neighbours,
+    const std::vector<int>& internalPoint) const;
+  /// Internal point id of every mesh point (Morton order of the positions).
+  std::vector<int> mortonPointOrder() const;
+  PointLocation locate(const Vec3& p, int* hint, double snapTolerance, bool prefetchMetric) const;
 
   TetMesh mesh_;
   std::vector<Metric> metrics_;
   std::vector<std::array<int, 4>> neighbours_;
   std::vector<TetRecord> tetRecords_;
   std::vector<PointRecord> pointRecords_;
+  /// Per tet and local face f: internal id of the vertex of neighbour f opposite the shared
+  /// face (-1 on the boundary). A walk stepping through f knows the next tet's 4 vertices
+  /// before its record arrives, so the metric's point records are fetched in parallel with it.
+  std::vector<std::array<int, 4>> across_;
   /// Boundary faces as (tet, local face).
   std::vector<std::array<int, 2>> boundary_;
   BoxTree tetTree_;
@@ -106,6 +128,10 @@ private:
   Vec3 gridScale_ = Vec3::Zero();
   double gridCellDiagonal_ = 0;
   std::vector<int> seeds_;
+  /// Per grid cell, the seed tet's 4 face neighbours and 4 (internal) vertices, copied here so
+  /// that their records are requested together with the seed's: a walk's second tet is one of
+  /// the neighbours, and a walk ending in the seed needs those point records (one miss less).
+  std::vector<std::array<int, 8>> seedRing_;
 };
 
 } // namespace metricalign
