@@ -7,10 +7,45 @@
 namespace metricalign
 {
 
+namespace
+{
+/// v^T M v from the six components (VTK order XX, YY, ZZ, XY, YZ, XZ), as Metric::lengthSquared.
+inline double lengthSq(const Metric& M, double x, double y, double z)
+{
+  return M[0] * x * x + M[1] * y * y + M[2] * z * z + 2.0 * (M[3] * x * y + M[4] * y * z + M[5] * x * z);
+}
+} // namespace
+
 double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
   const std::array<double, 4>& sqrtDet)
 {
-  if (!isSoundTet(*p[0], *p[1], *p[2], *p[3]))
+  // One pass over the six edge vectors: the certified sign (isSoundTet's orient3dSign with
+  // a = p0), the flatness test and the metric lengths share them (the quality is evaluated
+  // for every candidate tet of every swap, split, collapse and move).
+  const Vec3& a = *p[0];
+  const double bx = (*p[1])[0] - a[0], by = (*p[1])[1] - a[1], bz = (*p[1])[2] - a[2];
+  const double cx = (*p[2])[0] - a[0], cy = (*p[2])[1] - a[1], cz = (*p[2])[2] - a[2];
+  const double dx = (*p[3])[0] - a[0], dy = (*p[3])[1] - a[1], dz = (*p[3])[2] - a[2];
+  const double cydz = cy * dz, czdy = cz * dy;
+  const double czdx = cz * dx, cxdz = cx * dz;
+  const double cxdy = cx * dy, cydx = cy * dx;
+  const double det = bx * (cydz - czdy) + by * (czdx - cxdz) + bz * (cxdy - cydx);
+  const double permanent = std::abs(bx) * (std::abs(cydz) + std::abs(czdy)) +
+    std::abs(by) * (std::abs(czdx) + std::abs(cxdz)) + std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
+  if (!(det > orient3dErrorBound(permanent)))
+  {
+    return 0.0;
+  }
+  const double ex[6] = { bx, cx, dx, cx - bx, dx - bx, dx - cx };
+  const double ey[6] = { by, cy, dy, cy - by, dy - by, dy - cy };
+  const double ez[6] = { bz, cz, dz, cz - bz, dz - bz, dz - cz };
+  double l2 = 0.0;
+  for (int e = 0; e < 6; ++e)
+  {
+    l2 = std::max(l2, ex[e] * ex[e] + ey[e] * ey[e] + ez[e] * ez[e]);
+  }
+  const double vol = det / 6.0;
+  if (!(vol >= kFlatTetRatio * l2 * std::sqrt(l2)))
   {
     return 0.0;
   }
@@ -23,14 +58,10 @@ double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::arr
     }
   }
   const Metric& M = *m[best];
-  const double vol = tetVolume(*p[0], *p[1], *p[2], *p[3]);
   double sum = 0.0;
-  for (int i = 0; i < 4; ++i)
+  for (int e = 0; e < 6; ++e)
   {
-    for (int j = i + 1; j < 4; ++j)
-    {
-      sum += M.lengthSquared(*p[j] - *p[i]);
-    }
+    sum += lengthSq(M, ex[e], ey[e], ez[e]);
   }
   constexpr double veq = 0.11785113019775792;
   const double vm = vol * sqrtDet[best] / veq;

@@ -53,6 +53,17 @@ public:
   std::vector<double> weight;
   double weightOf(int v) const { return static_cast<std::size_t>(v) < weight.size() ? weight[v] : 0.0; }
 
+  /// Work-queue marks of the optimisation: mesh.changeClock when each sweep last collected
+  /// its candidates (0: never, so the first sweep visits everything). A later sweep only
+  /// revisits candidates with a vertex changed since then: the rest would fail again.
+  struct SweepMarks
+  {
+    std::uint64_t edges = 0;        ///< split / collapse candidate lists
+    std::uint64_t reconnection = 0; ///< swaps
+    std::uint64_t smoothing = 0;
+  };
+  SweepMarks sweeps;
+
   Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
 
   /// Throws AbortedError when the observer asks to stop (checked every 64 calls).

@@ -31,6 +31,11 @@ struct AdaptStats
   int iterations = 0;
   /// Topological changes (splits + collapses + swaps) in each optimisation cycle.
   std::vector<std::size_t> changesPerIteration;
+  /// Wall seconds of the optimisation operators, summed over cycles.
+  double splitSeconds = 0.0;
+  double collapseSeconds = 0.0;
+  double swapSeconds = 0.0;
+  double smoothSeconds = 0.0;
   double predictedTets = 0.0;
   double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2] (adapter's own count)
   double minQuality = 0.0;

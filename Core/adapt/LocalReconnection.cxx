@@ -1,8 +1,9 @@
 #include "adapt/LocalReconnection.h"
 
+#include "adapt/EdgeSet.h"
+
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 namespace metricalign
 {
@@ -408,10 +409,24 @@ bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int start
 std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  // A tet none of whose vertices changed since the previous sweep has the same shells and
+  // face neighbours as then: its swaps would fail again.
+  const std::uint64_t since = ctx.sweeps.reconnection;
+  ctx.sweeps.reconnection = mesh.changeClock;
+  auto touched = [&](int t) {
+    for (int v : mesh.tets[t])
+    {
+      if (mesh.changedSince(v, since))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   std::vector<std::pair<double, int>> bad;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
-    if (mesh.alive(t))
+    if (mesh.alive(t) && touched(t))
     {
       const double q = ctx.tetQuality(t);
       if (q < threshold)
@@ -422,7 +437,8 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   }
   std::sort(bad.begin(), bad.end());
   std::size_t count = 0;
-  std::unordered_set<std::uint64_t> tried; // membership only: order-independent
+  EdgeSet tried; // membership only: order-independent
+  tried.reset(bad.size() * 3);
   for (const auto& [q0, t] : bad)
   {
     ctx.poll();
@@ -437,7 +453,7 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
     {
       static constexpr int ea[6] = { 0, 0, 0, 1, 1, 2 };
       static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
-      if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])).second)
+      if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])))
       {
         const int va = v[ea[e]], vb = v[eb[e]];
         const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;

@@ -6,6 +6,7 @@
 #include "adapt/Smoothing.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace metricalign
 {
@@ -42,12 +43,64 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
   return removed;
 }
 
+void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
+{
+  std::vector<std::uint64_t> keys;
+  for (const auto& t : mesh.tets)
+  {
+    if (t[0] < 0)
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (mesh.changedSince(t[i], since) || mesh.changedSince(t[j], since))
+        {
+          keys.push_back(edgeKey(std::min(t[i], t[j]), std::max(t[i], t[j])));
+        }
+      }
+    }
+  }
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  out.resize(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k)
+  {
+    out[k] = { { static_cast<int>(keys[k] >> 32), static_cast<int>(keys[k] & 0xffffffffu) } };
+  }
+}
+
+namespace
+{
+/// Adds the wall time since the last lap to one of the stats' operator totals.
+class Lap
+{
+public:
+  void to(double& total)
+  {
+    const auto now = std::chrono::steady_clock::now();
+    total += std::chrono::duration<double>(now - last).count();
+    last = now;
+  }
+
+private:
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+};
+} // namespace
+
 std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
 {
+  Lap lap;
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t changes = 0;
+  // Only edges with an end changed since the previous lists: the others were tried then in
+  // the same surroundings and would fail again.
+  const std::uint64_t since = ctx.sweeps.edges;
+  ctx.sweeps.edges = mesh.changeClock;
   std::vector<std::array<int, 2>> edges;
-  mesh.edges(edges);
+  touchedEdges(mesh, since, edges);
   std::vector<std::pair<double, std::array<int, 2>>> longE, shortE;
   for (const auto& e : edges)
   {
@@ -69,10 +122,12 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     ctx.poll();
     if (mesh.points.size() >= ctx.maxVertices)
     {
+      ctx.sweeps.edges = 0; // edges left untried
       break;
     }
     changes += splitEdge(ctx, e[0], e[1], 0.0, 0.5) >= 0 ? 1 : 0;
   }
+  lap.to(ctx.stats.splitSeconds);
   for (const auto& [l, e] : shortE)
   {
     (void)l;
@@ -88,17 +143,21 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
       ++changes;
     }
   }
+  lap.to(ctx.stats.collapseSeconds);
   for (int k = 0; k < 2; ++k)
   {
     changes += reconnectionSweep(ctx, bands.swapBelow, 1e-3);
   }
+  lap.to(ctx.stats.swapSeconds);
   if (ctx.options.smooth)
   {
     for (int k = 0; k < bands.smoothSweeps; ++k)
     {
       smoothingSweep(ctx, bands.smoothBelow);
     }
+    lap.to(ctx.stats.smoothSeconds);
     reconnectionSweep(ctx, bands.swapBelow, 1e-3);
+    lap.to(ctx.stats.swapSeconds);
   }
   return changes;
 }

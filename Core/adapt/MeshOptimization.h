@@ -23,7 +23,12 @@ struct OptimizationBands
   int smoothSweeps = 2;
 };
 
+/// One cycle. After the first, each operator only revisits candidates whose surroundings
+/// changed since its previous sweep (AdaptContext::sweeps, MutableTetMesh::vertexChange).
 std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
+
+/// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
+void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
 
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.

@@ -52,6 +52,8 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
   sqrtDet.assign(points.size(), 1.0);
   kind.assign(points.size(), VertexKind::Interior);
   vertexTet.assign(points.size(), -1);
+  vertexChange.assign(points.size(), 1);
+  changeClock = 1;
   tets = tetsIn;
   const std::size_t n = tets.size();
   neighbours.assign(n, { { -1, -1, -1, -1 } });
@@ -170,6 +172,7 @@ int MutableTetMesh::addVertex(const Vec3& p, const Metric& m, VertexKind k)
   sqrtDet.push_back(std::sqrt(std::max(0.0, m.determinant())));
   kind.push_back(k);
   vertexTet.push_back(-1);
+  vertexChange.push_back(++changeClock);
   return static_cast<int>(points.size()) - 1;
 }
 
@@ -180,6 +183,19 @@ void MutableTetMesh::popVertex()
   sqrtDet.pop_back();
   kind.pop_back();
   vertexTet.pop_back();
+  vertexChange.pop_back();
+}
+
+void MutableTetMesh::touchTets(const std::vector<int>& tetIds)
+{
+  ++changeClock;
+  for (int t : tetIds)
+  {
+    for (int v : tets[t])
+    {
+      vertexChange[v] = changeClock;
+    }
+  }
 }
 
 void MutableTetMesh::setMetric(int v, const Metric& m)
@@ -418,11 +434,13 @@ bool MutableTetMesh::matchFaces(
 void MutableTetMesh::commit(
   const std::vector<int>& removed, const std::vector<NewTet>& added, const std::vector<int>& pendingTags)
 {
+  ++changeClock;
   for (int t : removed)
   {
     for (int i = 0; i < 4; ++i)
     {
       vertexTet[tets[t][i]] = -1;
+      vertexChange[tets[t][i]] = changeClock;
     }
     tets[t] = { { -1, -1, -1, -1 } };
     freeTets.push_back(t);
@@ -447,6 +465,7 @@ void MutableTetMesh::commit(
     {
       faceTag[t][i] = pendingTags[k * 4 + i];
       vertexTet[added[k].v[i]] = t;
+      vertexChange[added[k].v[i]] = changeClock;
     }
   }
   for (std::size_t a = 0; a < sides.size();)

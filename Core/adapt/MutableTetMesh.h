@@ -51,6 +51,15 @@ public:
   /// Cached mean ratio per tet slot (< 0: unknown). New tets start unknown; whoever moves a
   /// vertex must reset the cache of its ball.
   std::vector<double> qualityCache;
+  /// Change clock per vertex: the value of `changeClock` when a tet containing the vertex was
+  /// last created or removed, or a vertex of its ball last moved (see touchBall). An operator
+  /// whose outcome depends only on the balls of some vertices can skip them when none changed
+  /// since its last attempt (work queues of the optimisation).
+  std::vector<std::uint64_t> vertexChange;
+  std::uint64_t changeClock = 1;
+  bool changedSince(int v, std::uint64_t since) const { return vertexChange[v] > since; }
+  /// Marks the vertices of the given tets (the ball of a moved vertex) as changed now.
+  void touchTets(const std::vector<int>& tetIds);
 
   /// Builds adjacency from positive, conforming tets. Faces shared by 3+ tets (not a
   /// manifold mesh) make it return false.

@@ -18,10 +18,7 @@ int orient3dSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   const double det = bx * (cydz - czdy) + by * (czdx - cxdz) + bz * (cxdy - cydx);
   const double permanent = std::abs(bx) * (std::abs(cydz) + std::abs(czdy)) +
     std::abs(by) * (std::abs(czdx) + std::abs(cxdz)) + std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
-  // The differences b - a etc. are themselves rounded: widen the static bound by a safety
-  // factor so the subtraction error (relative eps on each coordinate) is covered too.
-  constexpr double eps = std::numeric_limits<double>::epsilon() * 0.5;
-  const double bound = 16.0 * (7.0 + 56.0 * eps) * eps * permanent;
+  const double bound = orient3dErrorBound(permanent);
   if (det > bound)
   {
     return 1;

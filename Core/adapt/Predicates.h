@@ -16,6 +16,15 @@
 namespace metricalign
 {
 
+/// Static error bound of orient3d for the given permanent (|det| above it certifies the sign).
+inline double orient3dErrorBound(double permanent)
+{
+  // The differences b - a etc. are themselves rounded: widen the static bound by a safety
+  // factor so the subtraction error (relative eps on each coordinate) is covered too.
+  constexpr double eps = 1.1102230246251565e-16; // 2^-53
+  return 16.0 * (7.0 + 56.0 * eps) * eps * permanent;
+}
+
 /// +1 certainly positive, -1 certainly negative, 0 undecided (treat as flat).
 int orient3dSign(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 

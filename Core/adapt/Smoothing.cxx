@@ -102,6 +102,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
       {
         mesh.qualityCache[t] = -1.0;
       }
+      mesh.touchTets(ballV);
       ++ctx.stats.smoothed;
       return true;
     }
@@ -112,7 +113,10 @@ bool smoothVertex(AdaptContext& ctx, int v)
 std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  // Vertices of tets below the threshold, in id order.
+  // Vertices of tets below the threshold, in id order; a vertex whose ball did not change
+  // since the previous sweep would fail again.
+  const std::uint64_t since = ctx.sweeps.smoothing;
+  ctx.sweeps.smoothing = mesh.changeClock;
   std::vector<char> mark(mesh.points.size(), 0);
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
@@ -120,7 +124,10 @@ std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
     {
       for (int v : mesh.tets[t])
       {
-        mark[v] = 1;
+        if (mesh.changedSince(v, since))
+        {
+          mark[v] = 1;
+        }
       }
     }
   }

@@ -33,6 +33,14 @@ double peakRssMb()
   return u.ru_maxrss / 1024.0;
 }
 
+/// User CPU seconds of this process (the machine is shared: wall time is noisy).
+double userCpuSeconds()
+{
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + 1e-6 * u.ru_utime.tv_usec;
+}
+
 const char* placementName(PointPlacement p)
 {
   switch (p)
@@ -87,8 +95,10 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     in.metric = &field;
     NullProgress np;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = userCpuSeconds();
     AdaptResult r = adaptMesh(in, opt, np);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = userCpuSeconds() - c0;
     if (!r.ok)
     {
       std::printf("pass %d FAILED: %s\n", pass, r.message.c_str());
@@ -102,14 +112,16 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
     const auto& s = q.summary;
     const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
-    std::printf("pass %d: %.2fs (%.0f tets/s) rss %.0f MB (%.0f B/tet) | V %zu T %zu | band %.2f%% | Q mean %.3f min %.3f |"
+    std::printf("pass %d: %.2fs (%.0f tets/s) cpu %.2fs (%.0f tets/cpu-s) rss %.0f MB (%.0f B/tet) | V %zu T %zu | band %.2f%% | Q mean %.3f min %.3f |"
                 " aligned %.1f%% | ortho med %.1f deg | len %.3f-%.3f | bad %zu nonmanifold %zu vol %.6f\n",
-      pass, sec, r.tets.size() / sec, peakRssMb(), peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets,
+      pass, sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb(), peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets,
       100 * s.edgesInBand, s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
       s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold, v.volume);
     std::printf("   stages:");
     for (const auto& [name, t] : r.stats.stageSeconds)
       std::printf(" %s %.2f", name.c_str(), t);
+    std::printf(" | split %.2f collapse %.2f swap %.2f smooth %.2f", r.stats.splitSeconds, r.stats.collapseSeconds,
+      r.stats.swapSeconds, r.stats.smoothSeconds);
     std::printf(" | rejected close %zu other %zu", r.stats.rejectedTooClose, r.stats.rejectedOutside);
     std::printf(" | changes/iteration");
     for (std::size_t c : r.stats.changesPerIteration)
@@ -146,13 +158,15 @@ void runScaling()
     opt.placement = PointPlacement::Standard;
     NullProgress np;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = userCpuSeconds();
     AdaptResult r = adaptMesh(in, opt, np);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("h %.3f: %zu tets in %.2fs (%.0f tets/s), rss %.0f MB\n", h, r.tets.size(), sec,
-      r.tets.size() / sec, peakRssMb());
+    const double cpu = userCpuSeconds() - c0;
+    std::printf("h %.3f: %zu tets in %.2fs (%.0f tets/s), cpu %.2fs (%.0f tets/cpu-s), rss %.0f MB\n", h,
+      r.tets.size(), sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb());
     std::fflush(stdout);
     lx.push_back(std::log(double(r.tets.size())));
-    ly.push_back(std::log(sec));
+    ly.push_back(std::log(cpu));
   }
   double mx = 0, my = 0;
   for (std::size_t i = 0; i < lx.size(); ++i)
@@ -166,7 +180,7 @@ void runScaling()
     sxy += (lx[i] - mx) * (ly[i] - my);
     sxx += (lx[i] - mx) * (lx[i] - mx);
   }
-  std::printf("fitted log-log slope of time vs tets: %.3f\n", sxy / sxx);
+  std::printf("fitted log-log slope of user CPU time vs tets: %.3f\n", sxy / sxx);
 }
 } // namespace
 
