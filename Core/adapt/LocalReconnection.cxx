@@ -163,18 +163,12 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
 }
 } // namespace
 
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+namespace
+{
+bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<int> shell, ring;
-  if (startTet >= 0)
-  {
-    mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    mesh.shell(a, b, shell);
-  }
+  std::vector<int> ring;
   if (shell.size() < 3 || shell.size() > 7 || !orderedRing(mesh, a, b, shell, ring))
   {
     return false;
@@ -195,6 +189,21 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
   }
   ++ctx.stats.swapped;
   return true;
+}
+} // namespace
+
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+{
+  std::vector<int> shell;
+  if (startTet >= 0)
+  {
+    ctx.mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    ctx.mesh.shell(a, b, shell);
+  }
+  return swapEdgeShell(ctx, a, b, minGain, shell);
 }
 
 bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
@@ -261,21 +270,14 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
   return true;
 }
 
-bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+namespace
+{
+bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
 {
   MutableTetMesh& mesh = ctx.mesh;
   if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) || ctx.boundary.isNonManifoldEdge(a, b))
   {
     return false;
-  }
-  std::vector<int> shell;
-  if (startTet >= 0)
-  {
-    mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    mesh.shell(a, b, shell);
   }
   if (shell.size() < 2 || shell.size() > 7)
   {
@@ -405,6 +407,21 @@ bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int start
   ++ctx.stats.swapped;
   return true;
 }
+} // namespace
+
+bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+{
+  std::vector<int> shell;
+  if (startTet >= 0)
+  {
+    ctx.mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    ctx.mesh.shell(a, b, shell);
+  }
+  return swapBoundaryEdgeShell(ctx, a, b, minGain, shell);
+}
 
 std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
 {
@@ -437,6 +454,17 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   }
   std::sort(bad.begin(), bad.end());
   std::size_t count = 0;
+  std::vector<int> shell;
+  auto anyChanged = [&](const std::vector<int>& tetIds) {
+    for (int s : tetIds)
+    {
+      if (mesh.tetChangedSince(s, since))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   EdgeSet tried; // membership only: order-independent
   tried.reset(bad.size() * 3);
   for (const auto& [q0, t] : bad)
@@ -456,13 +484,25 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
       if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])))
       {
         const int va = v[ea[e]], vb = v[eb[e]];
+        if (!mesh.changedSince(va, since) && !mesh.changedSince(vb, since))
+        {
+          continue;
+        }
+        mesh.shellFrom(t, va, vb, shell);
+        if (!anyChanged(shell))
+        {
+          continue; // same shell, same qualities as in the previous sweep: would fail again
+        }
         const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
-        done = swapEdge(ctx, va, vb, minGain, t) || (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdge(ctx, va, vb, minGain, t));
+        done = swapEdgeShell(ctx, va, vb, minGain, shell) ||
+          (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdgeShell(ctx, va, vb, minGain, shell));
       }
     }
     for (int i = 0; i < 4 && !done; ++i)
     {
-      if (mesh.alive(t) && mesh.tets[t] == v)
+      const int n = mesh.neighbours[t][i];
+      if (mesh.alive(t) && mesh.tets[t] == v && n >= 0 &&
+        (mesh.tetChangedSince(t, since) || mesh.tetChangedSince(n, since)))
       {
         done = swapFace(ctx, t, i, minGain);
       }

@@ -60,6 +60,7 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
   faceTag.assign(n, { { -1, -1, -1, -1 } });
   region.assign(n, 0);
   qualityCache.assign(n, -1.0);
+  tetChange.assign(n, 1);
   if (tetRegion && tetRegion->size() == n)
   {
     region = *tetRegion;
@@ -191,6 +192,7 @@ void MutableTetMesh::touchTets(const std::vector<int>& tetIds)
   ++changeClock;
   for (int t : tetIds)
   {
+    tetChange[t] = changeClock;
     for (int v : tets[t])
     {
       vertexChange[v] = changeClock;
@@ -353,6 +355,7 @@ int MutableTetMesh::allocTet()
   faceTag.push_back({ { -1, -1, -1, -1 } });
   region.push_back(0);
   qualityCache.push_back(-1.0);
+  tetChange.push_back(0);
   return static_cast<int>(tets.size()) - 1;
 }
 
@@ -460,6 +463,7 @@ void MutableTetMesh::commit(
     tets[t] = added[k].v;
     region[t] = added[k].region;
     qualityCache[t] = -1.0;
+    tetChange[t] = changeClock;
     neighbours[t] = { { -1, -1, -1, -1 } };
     for (int i = 0; i < 4; ++i)
     {

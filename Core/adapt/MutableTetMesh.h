@@ -58,7 +58,10 @@ public:
   std::vector<std::uint64_t> vertexChange;
   std::uint64_t changeClock = 1;
   bool changedSince(int v, std::uint64_t since) const { return vertexChange[v] > since; }
-  /// Marks the vertices of the given tets (the ball of a moved vertex) as changed now.
+  /// Change clock per tet slot: when it was created or one of its vertices last moved.
+  std::vector<std::uint64_t> tetChange;
+  bool tetChangedSince(int t, std::uint64_t since) const { return tetChange[t] > since; }
+  /// Marks the given tets (the ball of a moved vertex) and their vertices as changed now.
   void touchTets(const std::vector<int>& tetIds);
 
   /// Builds adjacency from positive, conforming tets. Faces shared by 3+ tets (not a
