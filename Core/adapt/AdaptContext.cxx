@@ -16,7 +16,11 @@ inline double lengthSq(const Metric& M, double x, double y, double z)
 }
 } // namespace
 
-double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
+namespace
+{
+/// Normalised metric volume V sqrt(det M_max) / V_eq and (1/6) sum of squared metric edge
+/// lengths; {0, 0} when the tet is not certainly positive or flat.
+std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
   const std::array<double, 4>& sqrtDet)
 {
   // One pass over the six edge vectors: the certified sign (isSoundTet's orient3dSign with
@@ -34,7 +38,7 @@ double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::arr
     std::abs(by) * (std::abs(czdx) + std::abs(cxdz)) + std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
   if (!(det > orient3dErrorBound(permanent)))
   {
-    return 0.0;
+    return { { 0.0, 0.0 } };
   }
   const double ex[6] = { bx, cx, dx, cx - bx, dx - bx, dx - cx };
   const double ey[6] = { by, cy, dy, cy - by, dy - by, dy - cy };
@@ -47,7 +51,7 @@ double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::arr
   const double vol = det / 6.0;
   if (!(vol >= kFlatTetRatio * l2 * std::sqrt(l2)))
   {
-    return 0.0;
+    return { { 0.0, 0.0 } };
   }
   int best = 0;
   for (int i = 1; i < 4; ++i)
@@ -64,12 +68,32 @@ double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::arr
     sum += lengthSq(M, ex[e], ey[e], ez[e]);
   }
   constexpr double veq = 0.11785113019775792;
-  const double vm = vol * sqrtDet[best] / veq;
-  if (!(vm > 0.0) || !(sum > 0.0))
+  return { { vol * sqrtDet[best] / veq, sum / 6.0 } };
+}
+} // namespace
+
+double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
+  const std::array<double, 4>& sqrtDet)
+{
+  const auto [vm, s6] = meanRatioTerms(p, m, sqrtDet);
+  if (!(vm > 0.0) || !(s6 > 0.0))
   {
     return 0.0;
   }
-  return std::cbrt(vm * vm) / (sum / 6.0);
+  return std::cbrt(vm * vm) / s6;
+}
+
+double AdaptContext::qualityCubed(const std::array<int, 4>& v) const
+{
+  const auto [vm, s6] = meanRatioTerms(
+    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
+    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
+    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
+  if (!(vm > 0.0) || !(s6 > 0.0))
+  {
+    return 0.0;
+  }
+  return vm * vm / (s6 * s6 * s6);
 }
 
 double AdaptContext::quality(const std::array<int, 4>& v) const

@@ -87,6 +87,8 @@ public:
   }
   /// Mean ratio of the tet with vertex ids v (0 if not certainly positive).
   double quality(const std::array<int, 4>& v) const;
+  /// Q^3 (no cube root): a monotone surrogate where only comparisons matter.
+  double qualityCubed(const std::array<int, 4>& v) const;
   /// Same, with vertex `moved` at position p with metric m (for trial moves).
   double quality(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
   /// Mean ratio from explicit positions/metrics.

@@ -104,13 +104,18 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
   double oldMin, double minGain, std::vector<NewTet>& added)
 {
   const int n = static_cast<int>(ring.size());
+  // Only triangulations whose every tet beats `floor` can be accepted, so sub-polygons and
+  // triangles at or below it need no exact value: they are pruned (the accepted result is the
+  // same). The programme runs on Q^3, which orders tets like Q without a cube root.
+  const double floor = std::max(0.0, oldMin * (1.0 + minGain));
+  const double floor3 = floor * floor * floor;
   auto triQ = [&](int i, int k, int j) {
-    const double qa = ctx.quality({ { a, ring[i], ring[k], ring[j] } });
-    if (qa <= oldMin)
+    const double qa = ctx.qualityCubed({ { a, ring[i], ring[k], ring[j] } });
+    if (qa <= floor3)
     {
       return qa; // cannot help: skip the second evaluation
     }
-    const double qb = ctx.quality({ { b, ring[i], ring[j], ring[k] } });
+    const double qb = ctx.qualityCubed({ { b, ring[i], ring[j], ring[k] } });
     return std::min(qa, qb);
   };
   double best[8][8];
@@ -129,7 +134,12 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
       best[i][j] = -1.0;
       for (int k = i + 1; k < j; ++k)
       {
-        const double q = std::min({ best[i][k], best[k][j], triQ(i, k, j) });
+        const double sub = std::min(best[i][k], best[k][j]);
+        if (sub <= std::max(best[i][j], floor3))
+        {
+          continue; // cannot beat the best split so far nor the floor
+        }
+        const double q = std::min(sub, triQ(i, k, j));
         if (q > best[i][j])
         {
           best[i][j] = q;
@@ -138,8 +148,8 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
       }
     }
   }
-  const double newMin = best[0][n - 1];
-  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  const double newMin3 = best[0][n - 1];
+  if (!(newMin3 > floor3) || newMin3 <= 0.0 || split[0][n - 1] < 0)
   {
     return false;
   }
@@ -481,13 +491,13 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
     {
       static constexpr int ea[6] = { 0, 0, 0, 1, 1, 2 };
       static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
-      if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])))
+      const int va = v[ea[e]], vb = v[eb[e]];
+      if (!mesh.changedSince(va, since) && !mesh.changedSince(vb, since))
       {
-        const int va = v[ea[e]], vb = v[eb[e]];
-        if (!mesh.changedSince(va, since) && !mesh.changedSince(vb, since))
-        {
-          continue;
-        }
+        continue;
+      }
+      if (tried.insert(edgeKey(va, vb)))
+      {
         mesh.shellFrom(t, va, vb, shell);
         if (!anyChanged(shell))
         {
