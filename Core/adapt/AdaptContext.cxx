@@ -106,6 +106,13 @@ double AdaptContext::quality(const std::array<int, 4>& v) const
 double AdaptContext::quality(
   const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const
 {
+  const double q3 = qualityCubed(v, moved, p, m, sqrtDetM);
+  return q3 > 0.0 ? std::cbrt(q3) : 0.0;
+}
+
+double AdaptContext::qualityCubed(
+  const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const
+{
   std::array<const Vec3*, 4> pp{};
   std::array<const Metric*, 4> mm{};
   std::array<double, 4> dd{};
@@ -124,7 +131,12 @@ double AdaptContext::quality(
       dd[i] = mesh.sqrtDet[v[i]];
     }
   }
-  return quality(pp, mm, dd);
+  const auto [vm, s6] = meanRatioTerms(pp, mm, dd);
+  if (!(vm > 0.0) || !(s6 > 0.0))
+  {
+    return 0.0;
+  }
+  return vm * vm / (s6 * s6 * s6);
 }
 
 double AdaptContext::edgeLength(int a, int b) const

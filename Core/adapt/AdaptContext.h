@@ -91,6 +91,7 @@ public:
   double qualityCubed(const std::array<int, 4>& v) const;
   /// Same, with vertex `moved` at position p with metric m (for trial moves).
   double quality(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
+  double qualityCubed(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
   /// Mean ratio from explicit positions/metrics.
   static double quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
     const std::array<double, 4>& sqrtDet);

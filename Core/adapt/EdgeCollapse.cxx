@@ -86,6 +86,7 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   mesh.ball(a, ballA);
   std::vector<NewTet> added;
   added.reserve(ballA.size());
+  const double minQuality3 = minQuality * minQuality * minQuality;
   bool boundaryEdge = false;
   for (int t : ballA)
   {
@@ -108,7 +109,7 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     }
     NewTet nt{ mesh.tets[t], mesh.region[t] };
     nt.v[mesh.localIndex(t, a)] = b;
-    if (ctx.quality(nt.v) <= minQuality)
+    if (ctx.qualityCubed(nt.v) <= minQuality3)
     {
       return false;
     }

@@ -98,6 +98,7 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
   const int pv = mesh.addVertex(p, m, kind);
   std::vector<NewTet> added;
   added.reserve(shell.size() * 2);
+  const double minQuality3 = minQuality * minQuality * minQuality;
   bool ok = true;
   for (int s : shell)
   {
@@ -105,7 +106,7 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
     {
       NewTet nt{ mesh.tets[s], mesh.region[s] };
       nt.v[mesh.localIndex(s, end == a ? b : a)] = pv;
-      if (ctx.quality(nt.v) <= minQuality)
+      if (ctx.qualityCubed(nt.v) <= minQuality3)
       {
         ok = false;
         break;

@@ -206,19 +206,6 @@ void MutableTetMesh::setMetric(int v, const Metric& m)
   sqrtDet[v] = std::sqrt(std::max(0.0, m.determinant()));
 }
 
-int MutableTetMesh::localIndex(int t, int v) const
-{
-  const auto& tt = tets[t];
-  for (int i = 0; i < 4; ++i)
-  {
-    if (tt[i] == v)
-    {
-      return i;
-    }
-  }
-  return -1;
-}
-
 void MutableTetMesh::ball(int v, std::vector<int>& out)
 {
   out.clear();
@@ -299,18 +286,29 @@ void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
 void MutableTetMesh::neighboursFromBall(int v, const std::vector<int>& b, std::vector<int>& out) const
 {
   out.clear();
+  // Deduplicated by a visit mark first, so only the distinct neighbours are sorted.
+  if (vertexMark.size() < points.size())
+  {
+    vertexMark.resize(points.size(), 0);
+  }
+  if (++vertexMarkStamp == 0)
+  {
+    std::fill(vertexMark.begin(), vertexMark.end(), 0);
+    vertexMarkStamp = 1;
+  }
   for (int t : b)
   {
     for (int i = 0; i < 4; ++i)
     {
-      if (tets[t][i] != v)
+      const int w = tets[t][i];
+      if (w != v && vertexMark[w] != vertexMarkStamp)
       {
-        out.push_back(tets[t][i]);
+        vertexMark[w] = vertexMarkStamp;
+        out.push_back(w);
       }
     }
   }
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void MutableTetMesh::edges(std::vector<std::array<int, 2>>& out) const

@@ -90,7 +90,11 @@ public:
   void vertexNeighbours(int v, std::vector<int>& out);
 
   /// Local index of vertex v in tet t, or -1.
-  int localIndex(int t, int v) const;
+  int localIndex(int t, int v) const
+  {
+    const auto& tt = tets[t];
+    return tt[0] == v ? 0 : tt[1] == v ? 1 : tt[2] == v ? 2 : tt[3] == v ? 3 : -1;
+  }
   bool isBoundaryFace(int t, int i) const { return faceTag[t][i] >= 0; }
 
   /// Replaces the tets `removed` by `added`. Faces of the new tets are matched to the outer
@@ -145,6 +149,9 @@ private:
     const std::vector<int>& pendingTags);
   std::vector<int> pending;
   std::vector<int> scratchBall;
+  // Scratch visit marks of neighboursFromBall (const: the marks are not mesh state).
+  mutable std::vector<unsigned> vertexMark;
+  mutable unsigned vertexMarkStamp = 0;
 };
 
 /// Sorted key of three vertex ids.

@@ -25,6 +25,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
+  const double oldMin3 = oldMin * oldMin * oldMin;
   mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
   Vec3 target = Vec3::Zero();
@@ -85,16 +86,16 @@ bool smoothVertex(AdaptContext& ctx, int v)
     }
     const Metric m = ctx.metricAt(p);
     const double sd = std::sqrt(std::max(0.0, m.determinant()));
-    double newMin = 1e300;
+    double newMin3 = 1e300; // Q^3: same order as Q without cube roots
     for (int t : ballV)
     {
-      newMin = std::min(newMin, ctx.quality(mesh.tets[t], v, p, m, sd));
-      if (newMin <= oldMin)
+      newMin3 = std::min(newMin3, ctx.qualityCubed(mesh.tets[t], v, p, m, sd));
+      if (newMin3 <= oldMin3)
       {
         break;
       }
     }
-    if (newMin > oldMin)
+    if (newMin3 > oldMin3)
     {
       mesh.points[v] = p;
       mesh.setMetric(v, m);
