@@ -25,7 +25,9 @@ bool smoothVertex(AdaptContext& ctx, int v)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
-  const double oldMin3 = oldMin * oldMin * oldMin;
+  // A relative margin keeps a null move (p == x, e.g. a projection back onto the same
+  // point) from passing on the rounding of the cube.
+  const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
   mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
   Vec3 target = Vec3::Zero();
