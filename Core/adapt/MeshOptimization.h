@@ -20,7 +20,9 @@ struct OptimizationBands
   double maxCollapsedLength = 1.4142135623730951;
   double swapBelow = 0.6;
   double smoothBelow = 0.8;
-  int smoothSweeps = 2;
+  /// Smoothing sweeps per cycle. One: with the work queues a second sweep only re-moved the
+  /// first one's vertices by tiny steps (cube-linear h0=0.001: same mean quality, 20% less time).
+  int smoothSweeps = 1;
 };
 
 /// One cycle. After the first, each operator only revisits candidates whose surroundings
