@@ -1,6 +1,7 @@
 #include "adapt/LocalReconnection.h"
 
 #include "adapt/EdgeSet.h"
+#include "adapt/Predicates.h"
 
 #include <algorithm>
 #include <cmath>
@@ -246,24 +247,24 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
       f[k++] = mesh.tets[t][j];
     }
   }
-  const double oldMin = std::min(ctx.tetQuality(t), ctx.tetQuality(n));
+  const double floor = std::max(0.0, std::min(ctx.tetQuality(t), ctx.tetQuality(n)) * (1.0 + minGain));
+  const double floor3 = floor * floor * floor; // compared on Q^3: no cube roots
   // Orient the ring so that (d, e, r0, r1) is positive if the configuration is valid.
   std::array<int, 3> r = f;
-  if (ctx.quality({ { d, e, r[0], r[1] } }) <= 0.0)
+  const auto& P = mesh.points;
+  if (orient3dSign(P[d], P[e], P[r[0]], P[r[1]]) <= 0)
   {
     std::swap(r[1], r[2]);
   }
   std::vector<NewTet> added;
-  double newMin = 1e300;
   for (int j = 0; j < 3; ++j)
   {
     NewTet nt{ { { d, e, r[j], r[(j + 1) % 3] } }, mesh.region[t] };
-    newMin = std::min(newMin, ctx.quality(nt.v));
+    if (!(ctx.qualityCubed(nt.v) > floor3))
+    {
+      return false; // the worst new tet must beat the old worst
+    }
     added.push_back(nt);
-  }
-  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
-  {
-    return false;
   }
   // The new edge (d, e) must not exist already (else the swap would duplicate it).
   std::vector<int> tmp;
