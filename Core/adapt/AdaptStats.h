@@ -31,6 +31,8 @@ struct AdaptStats
   int iterations = 0;
   /// Topological changes (splits + collapses + swaps) in each optimisation cycle.
   std::vector<std::size_t> changesPerIteration;
+  /// Wall seconds of each optimisation cycle.
+  std::vector<double> secondsPerIteration;
   /// Wall seconds of the optimisation operators, summed over cycles.
   double splitSeconds = 0.0;
   double collapseSeconds = 0.0;

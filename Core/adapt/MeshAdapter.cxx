@@ -323,8 +323,10 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     {
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
       ++stats.iterations;
+      const auto c0 = Clock::now();
       const std::size_t changes = optimizationCycle(ctx, bands);
       stats.changesPerIteration.push_back(changes);
+      stats.secondsPerIteration.push_back(std::chrono::duration<double>(Clock::now() - c0).count());
       // Converged when a cycle changes less than 0.2% of the tets (later cycles only churn).
       if (changes == 0 || (it >= 2 && changes * 500 < mesh.liveTetCount()))
       {

@@ -126,6 +126,9 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     std::printf(" | changes/iteration");
     for (std::size_t c : r.stats.changesPerIteration)
       std::printf(" %zu", c);
+    std::printf(" | s/iteration");
+    for (double c : r.stats.secondsPerIteration)
+      std::printf(" %.2f", c);
     std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n", r.stats.inserted,
       r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
     std::fflush(stdout);
