@@ -499,6 +499,10 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
       }
       if (tried.insert(edgeKey(va, vb)))
       {
+        if (!mesh.changedSince(va, since) || !mesh.changedSince(vb, since))
+        {
+          continue; // a changed shell tet would have changed both ends: no walk needed
+        }
         mesh.shellFrom(t, va, vb, shell);
         if (!anyChanged(shell))
         {

@@ -105,7 +105,8 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
   for (const auto& e : edges)
   {
     const double l = ctx.edgeLength(e[0], e[1]);
-    if (l > bands.splitAbove)
+    // A split depends on the edge's shell only: a changed shell tet changed both ends.
+    if (l > bands.splitAbove && mesh.changedSince(e[0], since) && mesh.changedSince(e[1], since))
     {
       longE.push_back({ -l, e });
     }
