@@ -1,8 +1,10 @@
 #include "adapt/LocalReconnection.h"
 
+#include "adapt/EdgeSet.h"
+#include "adapt/Predicates.h"
+
 #include <algorithm>
 #include <cmath>
-#include <unordered_set>
 
 namespace metricalign
 {
@@ -103,13 +105,18 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
   double oldMin, double minGain, std::vector<NewTet>& added)
 {
   const int n = static_cast<int>(ring.size());
+  // Only triangulations whose every tet beats `floor` can be accepted, so sub-polygons and
+  // triangles at or below it need no exact value: they are pruned (the accepted result is the
+  // same). The programme runs on Q^3, which orders tets like Q without a cube root.
+  const double floor = std::max(0.0, oldMin * (1.0 + minGain));
+  const double floor3 = floor * floor * floor;
   auto triQ = [&](int i, int k, int j) {
-    const double qa = ctx.quality({ { a, ring[i], ring[k], ring[j] } });
-    if (qa <= oldMin)
+    const double qa = ctx.qualityCubed({ { a, ring[i], ring[k], ring[j] } });
+    if (qa <= floor3)
     {
       return qa; // cannot help: skip the second evaluation
     }
-    const double qb = ctx.quality({ { b, ring[i], ring[j], ring[k] } });
+    const double qb = ctx.qualityCubed({ { b, ring[i], ring[j], ring[k] } });
     return std::min(qa, qb);
   };
   double best[8][8];
@@ -128,7 +135,12 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
       best[i][j] = -1.0;
       for (int k = i + 1; k < j; ++k)
       {
-        const double q = std::min({ best[i][k], best[k][j], triQ(i, k, j) });
+        const double sub = std::min(best[i][k], best[k][j]);
+        if (sub <= std::max(best[i][j], floor3))
+        {
+          continue; // cannot beat the best split so far nor the floor
+        }
+        const double q = std::min(sub, triQ(i, k, j));
         if (q > best[i][j])
         {
           best[i][j] = q;
@@ -137,8 +149,8 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
       }
     }
   }
-  const double newMin = best[0][n - 1];
-  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
+  const double newMin3 = best[0][n - 1];
+  if (!(newMin3 > floor3) || newMin3 <= 0.0 || split[0][n - 1] < 0)
   {
     return false;
   }
@@ -162,18 +174,12 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
 }
 } // namespace
 
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+namespace
+{
+bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<int> shell, ring;
-  if (startTet >= 0)
-  {
-    mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    mesh.shell(a, b, shell);
-  }
+  std::vector<int> ring;
   if (shell.size() < 3 || shell.size() > 7 || !orderedRing(mesh, a, b, shell, ring))
   {
     return false;
@@ -194,6 +200,21 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
   }
   ++ctx.stats.swapped;
   return true;
+}
+} // namespace
+
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+{
+  std::vector<int> shell;
+  if (startTet >= 0)
+  {
+    ctx.mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    ctx.mesh.shell(a, b, shell);
+  }
+  return swapEdgeShell(ctx, a, b, minGain, shell);
 }
 
 bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
@@ -226,24 +247,24 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
       f[k++] = mesh.tets[t][j];
     }
   }
-  const double oldMin = std::min(ctx.tetQuality(t), ctx.tetQuality(n));
+  const double floor = std::max(0.0, std::min(ctx.tetQuality(t), ctx.tetQuality(n)) * (1.0 + minGain));
+  const double floor3 = floor * floor * floor; // compared on Q^3: no cube roots
   // Orient the ring so that (d, e, r0, r1) is positive if the configuration is valid.
   std::array<int, 3> r = f;
-  if (ctx.quality({ { d, e, r[0], r[1] } }) <= 0.0)
+  const auto& P = mesh.points;
+  if (orient3dSign(P[d], P[e], P[r[0]], P[r[1]]) <= 0)
   {
     std::swap(r[1], r[2]);
   }
   std::vector<NewTet> added;
-  double newMin = 1e300;
   for (int j = 0; j < 3; ++j)
   {
     NewTet nt{ { { d, e, r[j], r[(j + 1) % 3] } }, mesh.region[t] };
-    newMin = std::min(newMin, ctx.quality(nt.v));
+    if (!(ctx.qualityCubed(nt.v) > floor3))
+    {
+      return false; // the worst new tet must beat the old worst
+    }
     added.push_back(nt);
-  }
-  if (!(newMin > oldMin * (1.0 + minGain)) || newMin <= 0.0)
-  {
-    return false;
   }
   // The new edge (d, e) must not exist already (else the swap would duplicate it).
   std::vector<int> tmp;
@@ -260,21 +281,14 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
   return true;
 }
 
-bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+namespace
+{
+bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
 {
   MutableTetMesh& mesh = ctx.mesh;
   if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) || ctx.boundary.isNonManifoldEdge(a, b))
   {
     return false;
-  }
-  std::vector<int> shell;
-  if (startTet >= 0)
-  {
-    mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    mesh.shell(a, b, shell);
   }
   if (shell.size() < 2 || shell.size() > 7)
   {
@@ -404,14 +418,43 @@ bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int start
   ++ctx.stats.swapped;
   return true;
 }
+} // namespace
+
+bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+{
+  std::vector<int> shell;
+  if (startTet >= 0)
+  {
+    ctx.mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    ctx.mesh.shell(a, b, shell);
+  }
+  return swapBoundaryEdgeShell(ctx, a, b, minGain, shell);
+}
 
 std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  // A tet none of whose vertices changed since the previous sweep has the same shells and
+  // face neighbours as then: its swaps would fail again.
+  const std::uint64_t since = ctx.sweeps.reconnection;
+  ctx.sweeps.reconnection = mesh.changeClock;
+  auto touched = [&](int t) {
+    for (int v : mesh.tets[t])
+    {
+      if (mesh.changedSince(v, since))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   std::vector<std::pair<double, int>> bad;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
-    if (mesh.alive(t))
+    if (mesh.alive(t) && touched(t))
     {
       const double q = ctx.tetQuality(t);
       if (q < threshold)
@@ -422,7 +465,19 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   }
   std::sort(bad.begin(), bad.end());
   std::size_t count = 0;
-  std::unordered_set<std::uint64_t> tried; // membership only: order-independent
+  std::vector<int> shell;
+  auto anyChanged = [&](const std::vector<int>& tetIds) {
+    for (int s : tetIds)
+    {
+      if (mesh.tetChangedSince(s, since))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  EdgeSet tried; // membership only: order-independent
+  tried.reset(bad.size() * 3);
   for (const auto& [q0, t] : bad)
   {
     ctx.poll();
@@ -437,16 +492,32 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
     {
       static constexpr int ea[6] = { 0, 0, 0, 1, 1, 2 };
       static constexpr int eb[6] = { 1, 2, 3, 2, 3, 3 };
-      if (tried.insert(edgeKey(v[ea[e]], v[eb[e]])).second)
+      const int va = v[ea[e]], vb = v[eb[e]];
+      if (!mesh.changedSince(va, since) && !mesh.changedSince(vb, since))
       {
-        const int va = v[ea[e]], vb = v[eb[e]];
+        continue;
+      }
+      if (tried.insert(edgeKey(va, vb)))
+      {
+        if (!mesh.changedSince(va, since) || !mesh.changedSince(vb, since))
+        {
+          continue; // a changed shell tet would have changed both ends: no walk needed
+        }
+        mesh.shellFrom(t, va, vb, shell);
+        if (!anyChanged(shell))
+        {
+          continue; // same shell, same qualities as in the previous sweep: would fail again
+        }
         const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
-        done = swapEdge(ctx, va, vb, minGain, t) || (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdge(ctx, va, vb, minGain, t));
+        done = swapEdgeShell(ctx, va, vb, minGain, shell) ||
+          (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdgeShell(ctx, va, vb, minGain, shell));
       }
     }
     for (int i = 0; i < 4 && !done; ++i)
     {
-      if (mesh.alive(t) && mesh.tets[t] == v)
+      const int n = mesh.neighbours[t][i];
+      if (mesh.alive(t) && mesh.tets[t] == v && n >= 0 &&
+        (mesh.tetChangedSince(t, since) || mesh.tetChangedSince(n, since)))
       {
         done = swapFace(ctx, t, i, minGain);
       }

@@ -20,10 +20,17 @@ struct OptimizationBands
   double maxCollapsedLength = 1.4142135623730951;
   double swapBelow = 0.6;
   double smoothBelow = 0.8;
-  int smoothSweeps = 2;
+  /// Smoothing sweeps per cycle. One: with the work queues a second sweep only re-moved the
+  /// first one's vertices by tiny steps (cube-linear h0=0.001: same mean quality, 20% less time).
+  int smoothSweeps = 1;
 };
 
+/// One cycle. After the first, each operator only revisits candidates whose surroundings
+/// changed since its previous sweep (AdaptContext::sweeps, MutableTetMesh::vertexChange).
 std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
+
+/// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
+void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
 
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.

@@ -52,12 +52,15 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
   sqrtDet.assign(points.size(), 1.0);
   kind.assign(points.size(), VertexKind::Interior);
   vertexTet.assign(points.size(), -1);
+  vertexChange.assign(points.size(), 1);
+  changeClock = 1;
   tets = tetsIn;
   const std::size_t n = tets.size();
   neighbours.assign(n, { { -1, -1, -1, -1 } });
   faceTag.assign(n, { { -1, -1, -1, -1 } });
   region.assign(n, 0);
   qualityCache.assign(n, -1.0);
+  tetChange.assign(n, 1);
   if (tetRegion && tetRegion->size() == n)
   {
     region = *tetRegion;
@@ -170,6 +173,7 @@ int MutableTetMesh::addVertex(const Vec3& p, const Metric& m, VertexKind k)
   sqrtDet.push_back(std::sqrt(std::max(0.0, m.determinant())));
   kind.push_back(k);
   vertexTet.push_back(-1);
+  vertexChange.push_back(++changeClock);
   return static_cast<int>(points.size()) - 1;
 }
 
@@ -180,25 +184,26 @@ void MutableTetMesh::popVertex()
   sqrtDet.pop_back();
   kind.pop_back();
   vertexTet.pop_back();
+  vertexChange.pop_back();
+}
+
+void MutableTetMesh::touchTets(const std::vector<int>& tetIds)
+{
+  ++changeClock;
+  for (int t : tetIds)
+  {
+    tetChange[t] = changeClock;
+    for (int v : tets[t])
+    {
+      vertexChange[v] = changeClock;
+    }
+  }
 }
 
 void MutableTetMesh::setMetric(int v, const Metric& m)
 {
   metrics[v] = m;
   sqrtDet[v] = std::sqrt(std::max(0.0, m.determinant()));
-}
-
-int MutableTetMesh::localIndex(int t, int v) const
-{
-  const auto& tt = tets[t];
-  for (int i = 0; i < 4; ++i)
-  {
-    if (tt[i] == v)
-    {
-      return i;
-    }
-  }
-  return -1;
 }
 
 void MutableTetMesh::ball(int v, std::vector<int>& out)
@@ -281,18 +286,29 @@ void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
 void MutableTetMesh::neighboursFromBall(int v, const std::vector<int>& b, std::vector<int>& out) const
 {
   out.clear();
+  // Deduplicated by a visit mark first, so only the distinct neighbours are sorted.
+  if (vertexMark.size() < points.size())
+  {
+    vertexMark.resize(points.size(), 0);
+  }
+  if (++vertexMarkStamp == 0)
+  {
+    std::fill(vertexMark.begin(), vertexMark.end(), 0);
+    vertexMarkStamp = 1;
+  }
   for (int t : b)
   {
     for (int i = 0; i < 4; ++i)
     {
-      if (tets[t][i] != v)
+      const int w = tets[t][i];
+      if (w != v && vertexMark[w] != vertexMarkStamp)
       {
-        out.push_back(tets[t][i]);
+        vertexMark[w] = vertexMarkStamp;
+        out.push_back(w);
       }
     }
   }
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
 void MutableTetMesh::edges(std::vector<std::array<int, 2>>& out) const
@@ -337,6 +353,7 @@ int MutableTetMesh::allocTet()
   faceTag.push_back({ { -1, -1, -1, -1 } });
   region.push_back(0);
   qualityCache.push_back(-1.0);
+  tetChange.push_back(0);
   return static_cast<int>(tets.size()) - 1;
 }
 
@@ -418,11 +435,13 @@ bool MutableTetMesh::matchFaces(
 void MutableTetMesh::commit(
   const std::vector<int>& removed, const std::vector<NewTet>& added, const std::vector<int>& pendingTags)
 {
+  ++changeClock;
   for (int t : removed)
   {
     for (int i = 0; i < 4; ++i)
     {
       vertexTet[tets[t][i]] = -1;
+      vertexChange[tets[t][i]] = changeClock;
     }
     tets[t] = { { -1, -1, -1, -1 } };
     freeTets.push_back(t);
@@ -442,11 +461,13 @@ void MutableTetMesh::commit(
     tets[t] = added[k].v;
     region[t] = added[k].region;
     qualityCache[t] = -1.0;
+    tetChange[t] = changeClock;
     neighbours[t] = { { -1, -1, -1, -1 } };
     for (int i = 0; i < 4; ++i)
     {
       faceTag[t][i] = pendingTags[k * 4 + i];
       vertexTet[added[k].v[i]] = t;
+      vertexChange[added[k].v[i]] = changeClock;
     }
   }
   for (std::size_t a = 0; a < sides.size();)

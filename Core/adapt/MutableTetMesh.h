@@ -51,6 +51,18 @@ public:
   /// Cached mean ratio per tet slot (< 0: unknown). New tets start unknown; whoever moves a
   /// vertex must reset the cache of its ball.
   std::vector<double> qualityCache;
+  /// Change clock per vertex: the value of `changeClock` when a tet containing the vertex was
+  /// last created or removed, or a vertex of its ball last moved (see touchBall). An operator
+  /// whose outcome depends only on the balls of some vertices can skip them when none changed
+  /// since its last attempt (work queues of the optimisation).
+  std::vector<std::uint64_t> vertexChange;
+  std::uint64_t changeClock = 1;
+  bool changedSince(int v, std::uint64_t since) const { return vertexChange[v] > since; }
+  /// Change clock per tet slot: when it was created or one of its vertices last moved.
+  std::vector<std::uint64_t> tetChange;
+  bool tetChangedSince(int t, std::uint64_t since) const { return tetChange[t] > since; }
+  /// Marks the given tets (the ball of a moved vertex) and their vertices as changed now.
+  void touchTets(const std::vector<int>& tetIds);
 
   /// Builds adjacency from positive, conforming tets. Faces shared by 3+ tets (not a
   /// manifold mesh) make it return false.
@@ -78,7 +90,11 @@ public:
   void vertexNeighbours(int v, std::vector<int>& out);
 
   /// Local index of vertex v in tet t, or -1.
-  int localIndex(int t, int v) const;
+  int localIndex(int t, int v) const
+  {
+    const auto& tt = tets[t];
+    return tt[0] == v ? 0 : tt[1] == v ? 1 : tt[2] == v ? 2 : tt[3] == v ? 3 : -1;
+  }
   bool isBoundaryFace(int t, int i) const { return faceTag[t][i] >= 0; }
 
   /// Replaces the tets `removed` by `added`. Faces of the new tets are matched to the outer
@@ -133,6 +149,9 @@ private:
     const std::vector<int>& pendingTags);
   std::vector<int> pending;
   std::vector<int> scratchBall;
+  // Scratch visit marks of neighboursFromBall (const: the marks are not mesh state).
+  mutable std::vector<unsigned> vertexMark;
+  mutable unsigned vertexMarkStamp = 0;
 };
 
 /// Sorted key of three vertex ids.

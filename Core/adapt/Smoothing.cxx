@@ -25,6 +25,9 @@ bool smoothVertex(AdaptContext& ctx, int v)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
+  // A relative margin keeps a null move (p == x, e.g. a projection back onto the same
+  // point) from passing on the rounding of the cube.
+  const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
   mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
   Vec3 target = Vec3::Zero();
@@ -85,16 +88,16 @@ bool smoothVertex(AdaptContext& ctx, int v)
     }
     const Metric m = ctx.metricAt(p);
     const double sd = std::sqrt(std::max(0.0, m.determinant()));
-    double newMin = 1e300;
+    double newMin3 = 1e300; // Q^3: same order as Q without cube roots
     for (int t : ballV)
     {
-      newMin = std::min(newMin, ctx.quality(mesh.tets[t], v, p, m, sd));
-      if (newMin <= oldMin)
+      newMin3 = std::min(newMin3, ctx.qualityCubed(mesh.tets[t], v, p, m, sd));
+      if (newMin3 <= oldMin3)
       {
         break;
       }
     }
-    if (newMin > oldMin)
+    if (newMin3 > oldMin3)
     {
       mesh.points[v] = p;
       mesh.setMetric(v, m);
@@ -102,6 +105,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
       {
         mesh.qualityCache[t] = -1.0;
       }
+      mesh.touchTets(ballV);
       ++ctx.stats.smoothed;
       return true;
     }
@@ -112,7 +116,10 @@ bool smoothVertex(AdaptContext& ctx, int v)
 std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  // Vertices of tets below the threshold, in id order.
+  // Vertices of tets below the threshold, in id order; a vertex whose ball did not change
+  // since the previous sweep would fail again.
+  const std::uint64_t since = ctx.sweeps.smoothing;
+  ctx.sweeps.smoothing = mesh.changeClock;
   std::vector<char> mark(mesh.points.size(), 0);
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
@@ -120,7 +127,10 @@ std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
     {
       for (int v : mesh.tets[t])
       {
-        mark[v] = 1;
+        if (mesh.changedSince(v, since))
+        {
+          mark[v] = 1;
+        }
       }
     }
   }
