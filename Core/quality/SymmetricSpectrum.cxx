@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace metricalign
 {
@@ -99,6 +100,10 @@ void traceFreeEigenvaluesBatch(const double (&b)[6][kSpectrumBatch], Vec3* out, 
 
 void shiftedSpectra(const Metric* s, int n, ShiftedSpectrum* out)
 {
+  if (n < 0 || n > kSpectrumBatch)
+  {
+    throw std::invalid_argument("shiftedSpectra: batch size outside [0, kSpectrumBatch]");
+  }
   double b[6][kSpectrumBatch] = {};
   for (int l = 0; l < n; ++l)
   {

@@ -47,6 +47,7 @@ constexpr int kSpectrumBatch = 4;
 /// out[i] = shiftedSpectrum(s[i]) for i < n <= kSpectrumBatch, bit for bit. The spectrum is a
 /// long chain of dependent divisions and square roots; a batch runs its chains side by side
 /// (interleaved, vectorised where the CPU allows), which is several times faster per tensor.
+/// Throws std::invalid_argument for n outside [0, kSpectrumBatch].
 void shiftedSpectra(const Metric* s, int n, ShiftedSpectrum* out);
 
 /// v -> v^T exp(B) v (= e^-tau v^T exp(S) v) for the tensor given to expQuadraticForm().

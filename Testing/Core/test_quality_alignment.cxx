@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 #include <string>
 #include <random>
@@ -244,4 +245,7 @@ TEST(SymmetricSpectrum, BatchEqualsScalarBitForBit)
       }
     }
   }
+  ShiftedSpectrum out[kSpectrumBatch + 1];
+  std::vector<Metric> many(kSpectrumBatch + 1);
+  EXPECT_THROW(shiftedSpectra(many.data(), kSpectrumBatch + 1, out), std::invalid_argument);
 }
