@@ -1,10 +1,13 @@
 #include "adapt/LatticePlacement.h"
 
 #include "adapt/CavityInsertion.h"
+#include "adapt/MeshOptimization.h"
 #include "adapt/PointPlacement.h"
 
 #include <algorithm>
+#include <cmath>
 #include <deque>
+#include <limits>
 
 namespace metricalign
 {
@@ -21,14 +24,186 @@ OptimizationBands latticeOptimizationBands()
   return bands;
 }
 
-std::size_t placeLattice(AdaptContext& ctx)
+namespace
 {
-  MutableTetMesh& mesh = ctx.mesh;
-  // One seed per connected component, so that each component grows one consistent lattice
-  // (seeds at every boundary point would grow lattices at incommensurate offsets that
-  // collide). The seed is the centroid of the component's tet of densest metric, so the
-  // lattice is regular where the metric asks for most points.
-  std::deque<int> front;
+/// Eigenvalue ratio under which two principal sizes count as one eigenspace when walking.
+constexpr double kWalkTieRatio = 1.05;
+/// Coarsest level of the multi-level insertion order: nodes whose lattice indices are all
+/// multiples of 16 first, then of 8, 4, 2, then the rest.
+constexpr int kCoarsestLevel = 16;
+/// Amplitude of the deterministic jitter of lattice nodes, in lattice steps.
+constexpr double kJitter = 0.002;
+
+/// Deterministic pseudo-random number in [-1, 1) from lattice indices and an axis.
+double latticeHash(const std::array<int, 3>& ix, int axis)
+{
+  unsigned h = static_cast<unsigned>(ix[0]) * 73856093u;
+  h ^= static_cast<unsigned>(ix[1]) * 19349663u;
+  h ^= static_cast<unsigned>(ix[2]) * 83492791u;
+  h ^= static_cast<unsigned>(axis + 1) * 2654435761u;
+  h *= 2654435761u;
+  return static_cast<double>(h >> 8) / static_cast<double>(1u << 24) * 2.0 - 1.0;
+}
+
+/// Level of a node in the multi-level order (0 = coarsest).
+int coarseness(const std::array<int, 3>& ix)
+{
+  int level = 0;
+  for (int step = kCoarsestLevel; step > 1; step /= 2, ++level)
+  {
+    if (ix[0] % step == 0 && ix[1] % step == 0 && ix[2] % step == 0)
+    {
+      return level;
+    }
+  }
+  return level;
+}
+
+/// A point of the curvilinear lattice: position, a tet near it, its principal directions
+/// (carried along the walk, e[0] the smallest size) and its lattice parity.
+struct LatticeNode
+{
+  Vec3 p;
+  int tet = -1;
+  int vertex = -1; ///< the last inserted vertex on its path (a live start for walks)
+  std::array<Vec3, 3> e;
+  int parity = 0;
+};
+
+/// Principal frame of m for a lattice seed (columns, e[0] the smallest size). Inside a tied
+/// eigenspace the eigen-solver's basis is arbitrary, so it is replaced by a canonical one:
+/// the coordinate axis most orthogonal to the distinct direction, projected on the tied plane,
+/// and its cross product (rows then run parallel to axis-aligned boundaries where possible).
+std::array<Vec3, 3> seedFrame(const Metric& m)
+{
+  const MetricEigen e = decompose(m);
+  std::array<Vec3, 3> f{ { e.R.col(0), e.R.col(1), e.R.col(2) } };
+  const bool tie01 = e.lambda[0] <= kWalkTieRatio * e.lambda[1];
+  const bool tie12 = e.lambda[1] <= kWalkTieRatio * e.lambda[2];
+  if (tie01 && tie12)
+  {
+    return { { Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ() } };
+  }
+  if (!tie01 && !tie12)
+  {
+    return f;
+  }
+  const int distinct = tie12 ? 0 : 2;
+  const Vec3 n = f[distinct];
+  int axis = 0;
+  for (int a = 1; a < 3; ++a)
+  {
+    if (std::abs(n[a]) < std::abs(n[axis]))
+    {
+      axis = a;
+    }
+  }
+  const Vec3 c = Vec3::Unit(axis);
+  const Vec3 u = (c - c.dot(n) * n).normalized();
+  if (tie12)
+  {
+    f[1] = u;
+    f[2] = n.cross(u);
+  }
+  else
+  {
+    f[0] = u;
+    f[1] = n.cross(u);
+  }
+  return f;
+}
+
+/// Metric distance from p to the nearest boundary (or interface) face of tet t and its
+/// neighbours (the plane of the face, in the metric m at p); +inf when there is none.
+double boundaryClearance(const MutableTetMesh& mesh, const Vec3& p, const Metric& m, int t)
+{
+  double best = std::numeric_limits<double>::infinity();
+  if (t < 0 || !mesh.alive(t))
+  {
+    return best;
+  }
+  const Mat3 Minv = m.matrix().inverse();
+  std::array<int, 5> near{ { t, mesh.neighbours[t][0], mesh.neighbours[t][1], mesh.neighbours[t][2], mesh.neighbours[t][3] } };
+  for (int u : near)
+  {
+    if (u < 0 || !mesh.alive(u))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (!mesh.isBoundaryFace(u, i))
+      {
+        continue;
+      }
+      const auto& v = mesh.tets[u];
+      const Vec3& a = mesh.points[v[(i + 1) & 3]];
+      const Vec3 n = (mesh.points[v[(i + 2) & 3]] - a).cross(mesh.points[v[(i + 3) & 3]] - a);
+      const double q = n.dot(Minv * n);
+      if (q > 0.0)
+      {
+        best = std::min(best, std::abs(n.dot(p - a)) / std::sqrt(q));
+      }
+    }
+  }
+  return best;
+}
+
+/// One step of `spacing` metric units along the integral curve of the principal direction
+/// nearest node.e[axis] (midpoint rule, so rows follow curved layers to second order); the
+/// other directions are carried to the new point. False when the step leaves the domain.
+bool curveStep(AdaptContext& ctx, const LatticeNode& from, int start, int axis, double sign, double spacing, LatticeNode& to)
+{
+  double h1 = 0.0;
+  const Vec3 d1 = principalDirectionNear(ctx.metricAt(from.p), sign * from.e[axis], kWalkTieRatio, h1);
+  const Vec3 mid = from.p + 0.5 * spacing * h1 * d1;
+  double h2 = 0.0;
+  const Metric mm = ctx.metricAt(mid);
+  const Vec3 d2 = principalDirectionNear(mm, d1, kWalkTieRatio, h2);
+  if (!(h1 > 0.0) || !(h2 > 0.0))
+  {
+    return false;
+  }
+  to.p = from.p + spacing * h2 * d2;
+  to.tet = locatePoint(ctx.mesh, to.p, start);
+  if (to.tet < 0)
+  {
+    return false;
+  }
+  const Metric m = ctx.metricAt(to.p);
+  for (int k = 0; k < 3; ++k)
+  {
+    double h = 0.0;
+    to.e[k] = k == axis ? Vec3(sign * principalDirectionNear(m, d2, kWalkTieRatio, h))
+                        : principalDirectionNear(m, from.e[k], kWalkTieRatio, h);
+  }
+  to.parity = 1 - from.parity;
+  return true;
+}
+
+} // namespace
+
+namespace
+{
+/// The planned lattice of one seed: its nodes, each node's parent on its canonical path,
+/// lattice distance and lattice indices, and the insertion order.
+struct LatticePlan
+{
+  std::vector<LatticeNode> nodes;
+  std::vector<int> parent;
+  std::vector<int> steps;
+  std::vector<std::array<int, 3>> index;
+  std::vector<int> order;
+  bool straight = true; ///< the principal frame stays within kMaxSheetTurnDeg over the sheet
+};
+
+/// Largest turn (deg) of the smallest-size direction over a seed's sheet for the lattice to
+/// be grown (polar-1 turns by 45 deg, cube-linear by 0).
+constexpr double kMaxSheetTurnDeg = 10.0;
+
+/// One seed tet per connected component: the component's tet of densest metric.
+std::vector<int> seedTetsOf(MutableTetMesh& mesh)
+{
   std::vector<int> component(mesh.tets.size(), -1);
   std::vector<int> seedTets;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
@@ -65,6 +240,15 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
     seedTets.push_back(best);
   }
+  return seedTets;
+}
+
+/// The point-local flood (each point proposes its six steps along its own principal
+/// directions), for metrics whose frame turns over the seed's sheet.
+std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::deque<int> front;
   for (int t : seedTets)
   {
     Vec3 g = Vec3::Zero();
@@ -123,6 +307,325 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
   };
   flood();
+  // Re-seed where the lattice did not reach (a flood can die against the boundary or be
+  // cut off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is
+  // clear of every point by two metric units, starts a new flood. (Smaller gaps are left to
+  // the optimisation's splits: a second lattice there would collide with the first.) Tets are scanned in index order (deterministic).
+  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
+  {
+    std::size_t seeded = 0;
+    const int nt = static_cast<int>(mesh.tets.size());
+    for (int t = 0; t < nt; ++t)
+    {
+      ctx.poll();
+      if (!mesh.alive(t))
+      {
+        continue;
+      }
+      const auto& v = mesh.tets[t];
+      double longest = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
+        }
+      }
+      if (longest <= 4.0)
+      {
+        continue;
+      }
+      Vec3 g = Vec3::Zero();
+      for (int w : v)
+      {
+        g += 0.25 * mesh.points[w];
+      }
+      int pv = -1;
+      if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
+      {
+        ++inserted;
+        ++seeded;
+        parity.resize(mesh.points.size(), -1);
+        parity[pv] = 0;
+        front.push_back(pv);
+        flood();
+      }
+    }
+    if (seeded == 0)
+    {
+      break;
+    }
+  }
+  return inserted;
+}
+
+} // namespace
+
+std::size_t placeLattice(AdaptContext& ctx)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  // One seed per connected component, so that each component grows one consistent lattice
+  // (seeds at every boundary point would grow lattices at incommensurate offsets that
+  // collide). The seed is the centroid of the component's tet of densest metric, so the
+  // lattice is regular where the metric asks for most points.
+  const std::vector<int> seedTets = seedTetsOf(mesh);
+  std::deque<int> front;
+  const double s = ctx.options.orthogonalSpacing;
+  const double minDist = ctx.options.minPointDistance * s;
+  // Lattice parity: points an even number of steps from their seed are "heavy".
+  const double heavy = ctx.options.orthogonalWeight * s * s;
+  std::vector<signed char> parity;
+  std::vector<std::array<Vec3, 3>> frame;
+  std::size_t inserted = 0;
+  int lastTet = -1;
+  auto liveStart = [&](const LatticeNode& n) {
+    if (n.tet >= 0 && n.tet < static_cast<int>(mesh.tets.size()) && mesh.alive(n.tet))
+    {
+      return n.tet;
+    }
+    if (n.vertex >= 0 && mesh.vertexTet[n.vertex] >= 0)
+    {
+      return mesh.vertexTet[n.vertex];
+    }
+    return lastTet;
+  };
+  auto tryInsert = [&](LatticeNode& n) {
+    ctx.poll();
+    int pv = -1;
+    const double w = n.parity == 0 ? heavy : 0.0;
+    InsertStatus st = insertPoint(ctx, n.p, liveStart(n), minDist, &pv, nullptr, w);
+    // Lattice points often lie exactly on the plane of a face of the tet that contains them
+    // (every node of a row is coplanar with the faces the row already made), and a cavity
+    // boundary through the point is not star-shaped: nudge by 1% of a step, off every lattice
+    // plane, and try again.
+    for (int k = 0; k < 2 && st == InsertStatus::Failed; ++k)
+    {
+      Vec3 nudge = Vec3::Zero();
+      const Metric m = ctx.metricAt(n.p);
+      const Vec3 mix(0.31, 0.53, 0.79);
+      for (int a = 0; a < 3; ++a)
+      {
+        const double q = n.e[a].dot(m.matrix() * n.e[a]);
+        nudge += (k == 0 ? 1.0 : -1.0) * 0.01 * s * mix[a] / std::sqrt(std::max(q, 1e-300)) * n.e[a];
+      }
+      st = insertPoint(ctx, n.p + nudge, liveStart(n), minDist, &pv, nullptr, w);
+    }
+    countInsertStatus(ctx.stats, st);
+    if (st == InsertStatus::Inserted)
+    {
+      ++inserted;
+      parity.resize(mesh.points.size(), -1);
+      parity[pv] = static_cast<signed char>(n.parity);
+      frame.resize(mesh.points.size());
+      frame[pv] = n.e;
+      front.push_back(pv);
+      n.vertex = pv;
+      n.tet = lastTet = mesh.vertexTet[pv];
+    }
+    return st;
+  };
+  auto removeTransients = [&]() {
+    for (int round = 0; round < 3; ++round)
+    {
+      std::vector<int> coarse;
+      for (std::size_t v = 0; v < ctx.inputVertexCount; ++v)
+      {
+        if (mesh.vertexTet[v] >= 0 && ctx.transient(static_cast<int>(v)))
+        {
+          coarse.push_back(static_cast<int>(v));
+        }
+      }
+      if (coarse.empty() || removeVertices(ctx, coarse, 0.0, 1e300) == 0)
+      {
+        break;
+      }
+    }
+  };
+  // The lattice of a seed: a sheet through it (rows along the integral curves of e1, each
+  // extended along e2), then fibres from every sheet node along the integral curves of e0
+  // (the smallest size). Every node has one canonical path from the seed, so rows cannot
+  // drift against each other and the dense direction is followed exactly. The nodes are
+  // inserted in order of lattice distance from the seed (a growing 3-D block: a flat sheet
+  // of points alone is a degenerate Delaunay configuration), each from its parent's tet.
+  auto planLattice = [&](int seedTet) {
+    LatticePlan plan;
+    LatticeNode seed;
+    seed.tet = lastTet = seedTet;
+    seed.p = Vec3::Zero();
+    for (int v : mesh.tets[seedTet])
+    {
+      seed.p += 0.25 * mesh.points[v];
+    }
+    seed.e = seedFrame(ctx.metricAt(seed.p));
+    const std::size_t cap = ctx.maxVertices > mesh.points.size() ? ctx.maxVertices - mesh.points.size() : 0;
+    std::vector<LatticeNode>& nodes = plan.nodes;
+    std::vector<int>& parent = plan.parent;
+    std::vector<int>& steps = plan.steps;
+    std::vector<std::array<int, 3>>& index = plan.index;
+    nodes.push_back(seed);
+    parent.push_back(-1);
+    steps.push_back(0);
+    index.push_back({ { 0, 0, 0 } });
+    // Walks from node `from` along +-axis, appending the nodes reached.
+    auto walk = [&](int from, int axis) {
+      for (double sign : { 1.0, -1.0 })
+      {
+        int cur = from;
+        LatticeNode next;
+        while (nodes.size() < cap && curveStep(ctx, nodes[cur], nodes[cur].tet, axis, sign, s, next))
+        {
+          nodes.push_back(next);
+          parent.push_back(cur);
+          steps.push_back(steps[cur] + 1);
+          std::array<int, 3> ix = index[cur];
+          ix[axis] += sign > 0 ? 1 : -1;
+          index.push_back(ix);
+          cur = static_cast<int>(nodes.size()) - 1;
+        }
+      }
+    };
+    walk(0, 1);
+    const std::size_t row = nodes.size();
+    for (std::size_t n = 0; n < row; ++n)
+    {
+      walk(static_cast<int>(n), 2);
+    }
+    const std::size_t sheet = nodes.size();
+    const double minCos = std::cos(kMaxSheetTurnDeg * 3.14159265358979323846 / 180.0);
+    for (std::size_t n = 0; n < sheet; ++n)
+    {
+      if (std::abs(nodes[n].e[0].dot(seed.e[0])) < minCos)
+      {
+        plan.straight = false;
+        return plan;
+      }
+    }
+    for (std::size_t n = 0; n < sheet; ++n)
+    {
+      walk(static_cast<int>(n), 0);
+    }
+    std::vector<int>& order = plan.order;
+    order.resize(nodes.size());
+    for (std::size_t n = 0; n < order.size(); ++n)
+    {
+      order[n] = static_cast<int>(n);
+    }
+    // Multi-level order (coarse sub-lattices first, each level by lattice distance from the
+    // seed): every cavity then stays local. Inserted in plain lattice-distance order, a highly
+    // anisotropic lattice leaves Kuhn-split and cross-cell tets (at 20:1, 35% right-corner
+    // interior tets instead of 66%).
+    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
+      const int cx = coarseness(index[x]), cy = coarseness(index[y]);
+      return cx != cy ? cx < cy : steps[x] < steps[y];
+    });
+    return plan;
+  };
+  auto insertPlan = [&](LatticePlan& plan) {
+    std::vector<LatticeNode>& nodes = plan.nodes;
+    const std::vector<int>& parent = plan.parent;
+    const std::vector<std::array<int, 3>>& index = plan.index;
+    const std::vector<int>& order = plan.order;
+    std::vector<int> failed;
+    auto insertNode = [&](int n, bool jitter) {
+      LatticeNode& node = nodes[n];
+      const int up = parent[n];
+      if (up >= 0 && nodes[up].vertex >= 0 && mesh.vertexTet[nodes[up].vertex] >= 0)
+      {
+        node.tet = mesh.vertexTet[nodes[up].vertex];
+      }
+      // A tiny deterministic jitter puts the lattice in general position: exactly coplanar
+      // lattice points make the collapses that remove the coarse input points flat.
+      const Metric m = ctx.metricAt(node.p);
+      for (int a = 0; a < 3 && jitter; ++a)
+      {
+        const double q = node.e[a].dot(m.matrix() * node.e[a]);
+        node.p += kJitter * s * latticeHash(index[n], a) / std::sqrt(std::max(q, 1e-300)) * node.e[a];
+      }
+      // A node closer to the boundary than half a step would only make flat tets against it
+      // (the boundary surface is not on the lattice).
+      const int at = locatePoint(mesh, node.p, liveStart(node));
+      if (at >= 0 && boundaryClearance(mesh, node.p, m, at) < 0.5 * s)
+      {
+        countInsertStatus(ctx.stats, InsertStatus::TooClose);
+        return InsertStatus::TooClose;
+      }
+      node.tet = at >= 0 ? at : node.tet;
+      return tryInsert(node);
+    };
+    int level = order.empty() ? 0 : coarseness(index[order.front()]);
+    for (int n : order)
+    {
+      if (mesh.points.size() >= ctx.maxVertices)
+      {
+        break;
+      }
+      if (coarseness(index[n]) != level)
+      {
+        // The coarse input's remaining interior points are removed once a coarser level of
+        // the lattice is in (it gives their collapses somewhere to go); the damage a collapse
+        // does is re-triangulated by the finer levels' cavities. After the last level it
+        // would stay.
+        level = coarseness(index[n]);
+        removeTransients();
+      }
+      if (insertNode(n, true) == InsertStatus::Failed)
+      {
+        failed.push_back(n);
+      }
+    }
+    for (int n : failed)
+    {
+      if (mesh.points.size() < ctx.maxVertices)
+      {
+        insertNode(n, false);
+      }
+    }
+  };
+  // Plan every component's lattice first: where the principal frame turns over a sheet
+  // (curved layers), the Delaunay test in the new point's own metric does not split the
+  // curvilinear cells into right-corner tets (measured on polar-1: fewer aligned edges and
+  // more edges out of band than the point-local flood), so such metrics keep the flood.
+  std::vector<LatticePlan> plans;
+  for (int t : seedTets)
+  {
+    plans.push_back(planLattice(t));
+    if (!plans.back().straight)
+    {
+      return placeFlood(ctx, seedTets);
+    }
+  }
+  for (LatticePlan& plan : plans)
+  {
+    insertPlan(plan);
+  }
+  // Re-seed where the lattice did not reach: the point-local flood from there.
+  auto flood = [&]() {
+    const double sp = ctx.options.orthogonalSpacing;
+    while (!front.empty() && mesh.points.size() < ctx.maxVertices)
+    {
+      const int v = front.front();
+      front.pop_front();
+      if (mesh.vertexTet[v] < 0)
+      {
+        continue;
+      }
+      const std::array<Vec3, 6> cand = orthogonalPlacement(mesh.points[v], mesh.metrics[v], sp);
+      for (const Vec3& p : cand)
+      {
+        if (mesh.vertexTet[v] < 0)
+        {
+          break;
+        }
+        LatticeNode node;
+        node.p = p;
+        node.tet = mesh.vertexTet[v];
+        node.parity = parity[v] == 0 ? 1 : 0;
+        node.e = seedFrame(mesh.metrics[v]);
+        tryInsert(node);
+      }
+    }
+  };
+  front.clear();
   // Re-seed where the lattice did not reach (a flood can die against the boundary or be
   // cut off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is
   // clear of every point by two metric units, starts a new flood. (Smaller gaps are left to

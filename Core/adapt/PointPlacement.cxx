@@ -62,4 +62,44 @@ std::array<Vec3, 6> orthogonalPlacement(const Vec3& x, const Metric& m, double s
   return out;
 }
 
+Vec3 principalDirectionNear(const Metric& m, const Vec3& v, double tieRatio, double& size)
+{
+  const MetricEigen e = decompose(m);
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+  {
+    if (std::abs(v.dot(e.R.col(i))) > std::abs(v.dot(e.R.col(k))))
+    {
+      k = i;
+    }
+  }
+  // Eigenvalues are sorted: the tied eigenspace of k is a run of consecutive indices.
+  int lo = k, hi = k;
+  while (lo > 0 && e.lambda[lo - 1] <= tieRatio * e.lambda[lo])
+  {
+    --lo;
+  }
+  while (hi < 2 && e.lambda[hi] <= tieRatio * e.lambda[hi + 1])
+  {
+    ++hi;
+  }
+  Vec3 d = Vec3::Zero();
+  for (int i = lo; i <= hi; ++i)
+  {
+    d += v.dot(e.R.col(i)) * e.R.col(i);
+  }
+  const double n = d.norm();
+  if (lo == hi || !(n > 1e-6 * v.norm()))
+  {
+    d = v.dot(e.R.col(k)) >= 0.0 ? Vec3(e.R.col(k)) : Vec3(-e.R.col(k));
+  }
+  else
+  {
+    d /= n;
+  }
+  const double q = d.dot(m.matrix() * d);
+  size = q > 0.0 ? 1.0 / std::sqrt(q) : 0.0;
+  return d;
+}
+
 } // namespace metricalign

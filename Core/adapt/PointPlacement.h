@@ -10,6 +10,11 @@
 ///               d = H / |n' . e_k| capped at 1 (same height above the face when it fits);
 ///  - Orthogonal: from a front vertex x, the six points x +- s h_k e_k (s the lattice spacing
 ///               in metric units), i.e. unit steps along the principal directions.
+///  - Principal direction near a given one (for walking integral curves of the principal
+///    directions): d = the unit eigenvector e_k with the largest |e_k . v| (sign of v), or, when
+///    lambda_k is tied with a neighbour (ratio <= tieRatio), v projected on that eigenspace, so
+///    that a direction inside a tied plane is carried along instead of being re-chosen at
+///    random; its size is h = (d^T M d)^(-1/2).
 #pragma once
 
 #include "metric/Metric.h"
@@ -28,5 +33,8 @@ bool facePlacement(const std::array<Vec3, 3>& f, const Vec3& inside, const Metri
 
 /// The six orthogonal points around x (order: +e0, -e0, +e1, -e1, +e2, -e2).
 std::array<Vec3, 6> orthogonalPlacement(const Vec3& x, const Metric& m, double spacing);
+
+/// Unit principal direction of m nearest v (see the file comment); `size` receives its h.
+Vec3 principalDirectionNear(const Metric& m, const Vec3& v, double tieRatio, double& size);
 
 } // namespace metricalign

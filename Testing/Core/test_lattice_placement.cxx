@@ -1,0 +1,129 @@
+// Tests of the metric-orthogonal lattice placement: carried principal directions and the
+// right-angle lattice it grows in a constant metric.
+#include "test_adapt_meshes.h"
+
+#include "adapt/MeshAdapter.h"
+#include "adapt/PointPlacement.h"
+#include "quality/MeshQuality.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace metricalign;
+
+namespace
+{
+/// Constant metric diag(hx^-2, hy^-2, hz^-2).
+class ConstantMetric : public MetricField
+{
+public:
+  explicit ConstantMetric(const Vec3& h)
+    : m(1.0 / (h[0] * h[0]), 1.0 / (h[1] * h[1]), 1.0 / (h[2] * h[2]), 0.0, 0.0, 0.0)
+  {
+  }
+  Metric evaluate(const Vec3&, int*) const override { return m; }
+
+private:
+  Metric m;
+};
+
+/// Median orthogonality deviation (deg) of the tets with no boundary vertex, and the share
+/// of aligned edges among edges with two interior ends.
+void interiorFigures(const AdaptResult& r, const MetricField& f, double& orthoMedian, double& alignedShare)
+{
+  std::vector<Metric> metrics;
+  for (const Vec3& p : r.points)
+  {
+    metrics.push_back(f.evaluate(p, nullptr));
+  }
+  MeshQualityOptions qo;
+  qo.threads = 1;
+  NullProgress np;
+  const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
+  std::vector<double> ortho;
+  for (std::size_t t = 0; t < r.tets.size(); ++t)
+  {
+    bool boundary = false;
+    for (int v : r.tets[t])
+    {
+      boundary = boundary || r.pointKind[v] > 0;
+    }
+    if (!boundary)
+    {
+      ortho.push_back(q.cells.orthogonalityDeviationDeg[t]);
+    }
+  }
+  ASSERT_FALSE(ortho.empty());
+  std::sort(ortho.begin(), ortho.end());
+  orthoMedian = ortho[ortho.size() / 2];
+  std::size_t n = 0, aligned = 0;
+  for (std::size_t e = 0; e < q.topology.edges.size(); ++e)
+  {
+    const auto& ed = q.topology.edges[e];
+    if (r.pointKind[ed[0]] > 0 || r.pointKind[ed[1]] > 0)
+    {
+      continue;
+    }
+    ++n;
+    aligned += q.edges.alignmentDeg[e] < 10.0 ? 1 : 0;
+  }
+  alignedShare = n ? static_cast<double>(aligned) / static_cast<double>(n) : 0.0;
+}
+} // namespace
+
+TEST(LatticePlacement, PrincipalDirectionNearPicksTheNearestAxisWithItsSign)
+{
+  const Metric m(1e4, 100.0, 25.0, 0.0, 0.0, 0.0); // sizes 0.01, 0.1, 0.2
+  double h = 0.0;
+  const Vec3 d = principalDirectionNear(m, Vec3(-0.9, 0.3, 0.2), 1.01, h);
+  EXPECT_NEAR(d[0], -1.0, 1e-12);
+  EXPECT_NEAR(d[1], 0.0, 1e-12);
+  EXPECT_NEAR(d[2], 0.0, 1e-12);
+  EXPECT_NEAR(h, 0.01, 1e-12);
+  const Vec3 e = principalDirectionNear(m, Vec3(0.1, 0.2, 0.9), 1.01, h);
+  EXPECT_NEAR(e[2], 1.0, 1e-12);
+  EXPECT_NEAR(h, 0.2, 1e-12);
+}
+
+TEST(LatticePlacement, PrincipalDirectionNearCarriesADirectionInsideATiedPlane)
+{
+  // Sizes 0.01 along x and 0.1 in the tied (y, z) plane: a direction in that plane is kept
+  // (projected), not replaced by the solver's arbitrary basis vector.
+  const Metric m(1e4, 100.0, 100.0, 0.0, 0.0, 0.0);
+  double h = 0.0;
+  const Vec3 d = principalDirectionNear(m, Vec3(0.05, 0.6, 0.8), 1.01, h);
+  EXPECT_NEAR(d[0], 0.0, 1e-12);
+  EXPECT_NEAR(d[1], 0.6, 1e-9);
+  EXPECT_NEAR(d[2], 0.8, 1e-9);
+  EXPECT_NEAR(h, 0.1, 1e-9);
+}
+
+TEST(LatticePlacement, ConstantAnisotropicMetricGivesRightAngleInteriorLattice)
+{
+  // Placement only (no optimisation), so the figures are the lattice's own. 10:1 anisotropy:
+  // away from the (non-lattice) boundary surface, lattice cells split into 4 right-corner
+  // tets + 1 regular one (median deviation 0, here 0.24 deg from the 0.2% jitter) and the
+  // edges run along z or in the tied (x, y) plane (measured aligned share 0.62; 4/6 for a
+  // perfect 5-split lattice; a Kuhn-split lattice would give a median of 45 deg).
+  const ConstantMetric f(Vec3(0.1, 0.1, 0.01));
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &f;
+  AdaptOptions o;
+  o.placement = PointPlacement::Orthogonal;
+  o.maxIterations = 0;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, o, np);
+  ASSERT_TRUE(r.ok) << r.message;
+  const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+  EXPECT_EQ(v.nonPositive, 0u);
+  EXPECT_NEAR(v.volume, 1.0, 1e-9);
+  double ortho = 90.0, aligned = 0.0;
+  interiorFigures(r, f, ortho, aligned);
+  EXPECT_LT(ortho, 2.0) << "aligned " << aligned;
+  EXPECT_GT(aligned, 0.55) << "ortho " << ortho;
+}
