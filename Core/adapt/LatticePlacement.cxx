@@ -375,7 +375,6 @@ std::size_t placeLattice(AdaptContext& ctx)
   // Lattice parity: points an even number of steps from their seed are "heavy".
   const double heavy = ctx.options.orthogonalWeight * s * s;
   std::vector<signed char> parity;
-  std::vector<std::array<Vec3, 3>> frame;
   std::size_t inserted = 0;
   int lastTet = -1;
   auto liveStart = [&](const LatticeNode& n) {
@@ -416,8 +415,6 @@ std::size_t placeLattice(AdaptContext& ctx)
       ++inserted;
       parity.resize(mesh.points.size(), -1);
       parity[pv] = static_cast<signed char>(n.parity);
-      frame.resize(mesh.points.size());
-      frame[pv] = n.e;
       front.push_back(pv);
       n.vertex = pv;
       n.tet = lastTet = mesh.vertexTet[pv];

@@ -1,12 +1,23 @@
 /// \file LatticePlacement.h
 /// \brief Metric-orthogonal (right-angle advancing point) volume placement.
 ///
-/// The front is a queue of points, started from one seed per connected component; each point
-/// proposes its six steps along the local principal directions (PointPlacement.h) and every
-/// accepted point joins the queue, so points grow as a lattice in metric space. Alternate
-/// lattice points are weighted in the cavity test so lattice cells split into right-corner
-/// tets. Candidates outside the domain or too close to a point are refused. FIFO order:
-/// deterministic.
+/// One seed per connected component (the centroid of its tet of densest metric), with a
+/// principal frame e0, e1, e2 (e0 the smallest size; inside a tied eigenspace a canonical
+/// basis: the coordinate axis most orthogonal to the distinct direction, projected).
+/// - Straight frames: a curvilinear lattice with one canonical path per node. A sheet of rows
+///   along the integral curves of e1, each extended along e2, then fibres from every sheet
+///   node along the integral curves of e0. Each step is s metric units (s = orthogonalSpacing)
+///   by the midpoint rule, x' = x + s h(x_m) d(x_m), x_m = x + (s/2) h(x) d(x), with d the
+///   principal direction nearest the carried one (PointPlacement.h principalDirectionNear).
+///   Nodes are inserted coarse sub-lattice first (indices multiples of 16, 8, 4, 2, then the
+///   rest; each level by lattice distance from the seed) so that every cavity stays local,
+///   with a 0.2%-of-a-step deterministic jitter (general position); nodes of even index sum
+///   are "heavy" in the power cavity test, so each cell splits into 4 right-corner tets and
+///   1 regular tet. Nodes within half a step (metric) of the boundary are refused; the coarse
+///   input's interior points are removed between levels.
+/// - Frames that turn by more than 10 deg over the sheet (curved layers, e.g. polar-1): the
+///   point-local flood, each point proposing x +- s h_k e_k along its own principal axes.
+/// Then tets with an edge > 4 re-seed a point-local flood. Deterministic.
 #pragma once
 
 #include "adapt/AdaptContext.h"
