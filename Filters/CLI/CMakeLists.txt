@@ -9,3 +9,7 @@ target_link_libraries(metricalign PRIVATE
   VTK::CommonDataModel
   VTK::IOXML
   VTK::IOLegacy)
+# Export XML_ParserCreate so VTK's XML reader uses the tool's deferral-free one
+# (ExpatReparseDeferral.cxx: raw appended .vtu files are unreadable otherwise on Debian 12).
+target_link_options(metricalign PRIVATE "LINKER:--export-dynamic-symbol=XML_ParserCreate")
+target_link_libraries(metricalign PRIVATE ${CMAKE_DL_LIBS})
