@@ -69,7 +69,8 @@ TEST(AdaptWorkQueue, ReplaceMarksExactlyTheVerticesAndTetsOfTheChange)
   const int n = mesh.neighbours[t][i];
   std::set<int> changedVerts(mesh.tets[t].begin(), mesh.tets[t].end());
   changedVerts.insert(mesh.tets[n].begin(), mesh.tets[n].end());
-  const std::vector<NewTet> added{ { mesh.tets[t], mesh.region[t] }, { mesh.tets[n], mesh.region[n] } };
+  const std::vector<NewTet> added{ { mesh.tets[t], mesh.region[t] },
+    { mesh.tets[n], mesh.region[n] } };
   ASSERT_TRUE(mesh.replace({ t, n }, added));
   std::string why;
   EXPECT_TRUE(mesh.checkConsistency(&why)) << why;
@@ -89,7 +90,8 @@ TEST(AdaptWorkQueue, ReplaceMarksExactlyTheVerticesAndTetsOfTheChange)
   touchedEdges(mesh, mark, touched);
   std::vector<std::array<int, 2>> expected;
   std::copy_if(all.begin(), all.end(), std::back_inserter(expected),
-    [&](const std::array<int, 2>& e) { return changedVerts.count(e[0]) || changedVerts.count(e[1]); });
+    [&](const std::array<int, 2>& e)
+    { return changedVerts.count(e[0]) || changedVerts.count(e[1]); });
   EXPECT_EQ(touched, expected);
   EXPECT_LT(touched.size(), all.size());
 }
