@@ -100,6 +100,9 @@ public:
   /// Metric length between a point with metric m and vertex b.
   double distance(const Vec3& p, const Metric& m, int b) const;
 
+  /// Scratch list for operators (not state between calls).
+  std::vector<int> scratchVertices;
+
   /// Tag of a boundary vertex (from a tagged face of its ball), -1 if none.
   int surfaceTag(int v);
 

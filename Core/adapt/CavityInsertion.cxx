@@ -20,12 +20,14 @@ int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start)
   {
     const auto& v = mesh.tets[t];
     int next = -2;
+    const std::array<const Vec3*, 4> corners{ { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]],
+      &mesh.points[v[3]] } };
     for (int k = 0; k < 4; ++k)
     {
       const int i = (k + step) & 3;
-      std::array<Vec3, 4> q{ { mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]] } };
-      q[i] = p;
-      if (orient3dSign(q[0], q[1], q[2], q[3]) < 0)
+      std::array<const Vec3*, 4> q = corners;
+      q[i] = &p;
+      if (orient3dSign(*q[0], *q[1], *q[2], *q[3]) < 0)
       {
         next = mesh.neighbours[t][i];
         break;
@@ -215,6 +217,8 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     mesh.tetStamp[t] = fs;
   }
   std::vector<NewTet> added;
+  std::vector<int>& checked = ctx.scratchVertices;
+  checked.clear();
   for (int t : cavity)
   {
     for (int i = 0; i < 4; ++i)
@@ -226,8 +230,14 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
       }
       for (int j = 0; j < 4; ++j)
       {
+        // Each cavity vertex lies on several boundary faces: measure it once.
         const int w = mesh.tets[t][j];
-        if (j != i && !ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
+        if (j == i || std::find(checked.begin(), checked.end(), w) != checked.end())
+        {
+          continue;
+        }
+        checked.push_back(w);
+        if (!ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
         {
           return InsertStatus::TooClose;
         }
