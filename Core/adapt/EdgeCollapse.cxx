@@ -35,6 +35,9 @@ void boundaryNeighbours(MutableTetMesh& mesh, const std::vector<int>& ballOfV, i
 /// a boundary vertex on a fold of the input surface (a smooth edge below the feature angle,
 /// e.g. between facets of a faceted cylinder) would replace the fold by a chord.
 constexpr double kMaxBoundaryVolumeChange = 1e-2;
+/// maxLength at or above this means "no limit" (the coarse-point removal passes 1e300): the
+/// new edges are then not measured at all.
+constexpr double kNoLengthLimit = 1e300;
 
 bool keepsBoundaryVolume(const MutableTetMesh& mesh, const std::vector<int>& ballA, const std::vector<NewTet>& added)
 {
@@ -142,7 +145,7 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   // New edges from b must not be too long. A very short edge (< 0.3) is worse than any
   // edge as long as a's longest one, so then that length is allowed too.
   double limit = maxLength;
-  if (ctx.edgeLength(a, b) < 0.3)
+  if (limit < kNoLengthLimit && ctx.edgeLength(a, b) < 0.3)
   {
     for (int v : nbA)
     {
@@ -151,7 +154,7 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   }
   for (int v : nbA)
   {
-    if (v != b && !std::binary_search(shellVerts.begin(), shellVerts.end(), v))
+    if (limit < kNoLengthLimit && v != b && !std::binary_search(shellVerts.begin(), shellVerts.end(), v))
     {
       if (metricalign::edgeLength(mesh.metrics[b], mesh.metrics[v], mesh.points[v] - mesh.points[b]) > limit)
       {
