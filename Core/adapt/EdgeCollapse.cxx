@@ -80,13 +80,23 @@ bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b)
 
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength)
 {
+  if (!collapseAllowedByBoundary(ctx, a, b))
+  {
+    return false;
+  }
+  std::vector<int> ballA;
+  ctx.mesh.ball(a, ballA);
+  return collapseEdge(ctx, a, b, minQuality, maxLength, ballA);
+}
+
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA)
+{
   MutableTetMesh& mesh = ctx.mesh;
   if (!collapseAllowedByBoundary(ctx, a, b))
   {
     return false;
   }
-  std::vector<int> ballA, ballB, nbA, nbB, shellVerts;
-  mesh.ball(a, ballA);
+  std::vector<int> ballB, nbA, nbB, shellVerts;
   std::vector<NewTet> added;
   added.reserve(ballA.size());
   const double minQuality3 = minQuality * minQuality * minQuality;

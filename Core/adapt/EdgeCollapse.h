@@ -16,6 +16,9 @@ namespace metricalign
 
 /// Collapses a onto b; true on success.
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
+/// Same with the ball of a already walked (MutableTetMesh::ball order): callers trying
+/// several b for one a walk it once (a refused collapse leaves the mesh untouched).
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA);
 
 /// True when a may move onto b along (a, b) by the boundary rules above (no geometry check).
 bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b);

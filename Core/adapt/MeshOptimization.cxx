@@ -15,7 +15,7 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t removed = 0;
-  std::vector<int> nbrs;
+  std::vector<int> nbrs, ballV;
   for (int v : vertices)
   {
     ctx.poll();
@@ -23,7 +23,8 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
     {
       continue;
     }
-    mesh.vertexNeighbours(v, nbrs);
+    mesh.ball(v, ballV);
+    mesh.neighboursFromBall(v, ballV, nbrs);
     std::vector<std::pair<double, int>> order;
     for (int n : nbrs)
     {
@@ -33,7 +34,7 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
     for (const auto& [l, n] : order)
     {
       (void)l;
-      if (collapseEdge(ctx, v, n, minQuality, maxLength))
+      if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV))
       {
         ++removed;
         break;
