@@ -1,6 +1,7 @@
 #include "adapt/MeshOptimization.h"
 
 #include "adapt/EdgeCollapse.h"
+#include "adapt/EdgeSet.h"
 #include "adapt/EdgeSplit.h"
 #include "adapt/LocalReconnection.h"
 #include "adapt/Smoothing.h"
@@ -46,7 +47,11 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
 
 void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
 {
+  // Each edge is seen from about five tets: deduplicate by hashing first, so only the
+  // distinct edges are sorted (the sort of all tet edges dominated the cycle's bookkeeping).
   std::vector<std::uint64_t> keys;
+  EdgeSet seen;
+  seen.reset(mesh.liveTetCount() * 6 / 5 + 16);
   for (const auto& t : mesh.tets)
   {
     if (t[0] < 0)
@@ -59,13 +64,16 @@ void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<s
       {
         if (mesh.changedSince(t[i], since) || mesh.changedSince(t[j], since))
         {
-          keys.push_back(edgeKey(std::min(t[i], t[j]), std::max(t[i], t[j])));
+          const std::uint64_t k = edgeKey(t[i], t[j]);
+          if (seen.insert(k))
+          {
+            keys.push_back(k);
+          }
         }
       }
     }
   }
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   out.resize(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k)
   {
