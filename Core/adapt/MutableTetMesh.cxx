@@ -1,5 +1,7 @@
 #include "adapt/MutableTetMesh.h"
 
+#include "adapt/EdgeSet.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -313,8 +315,10 @@ void MutableTetMesh::neighboursFromBall(int v, const std::vector<int>& b, std::v
 
 void MutableTetMesh::edges(std::vector<std::array<int, 2>>& out) const
 {
+  // Each edge is seen from about five tets: deduplicated by hashing, only distinct keys sorted.
   std::vector<std::uint64_t> keys;
-  keys.reserve(liveTetCount() * 6);
+  EdgeSet seen;
+  seen.reset(liveTetCount() * 6 / 5 + 16);
   for (const auto& t : tets)
   {
     if (t[0] < 0)
@@ -327,12 +331,15 @@ void MutableTetMesh::edges(std::vector<std::array<int, 2>>& out) const
       {
         const int a = std::min(t[i], t[j]);
         const int b = std::max(t[i], t[j]);
-        keys.push_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b));
+        const std::uint64_t k = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+        if (seen.insert(k))
+        {
+          keys.push_back(k);
+        }
       }
     }
   }
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   out.resize(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k)
   {
