@@ -1,6 +1,7 @@
 #include "adapt/MeshOptimization.h"
 
 #include "adapt/EdgeCollapse.h"
+#include "adapt/EdgeSet.h"
 #include "adapt/EdgeSplit.h"
 #include "adapt/LocalReconnection.h"
 #include "adapt/Smoothing.h"
@@ -15,7 +16,7 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t removed = 0;
-  std::vector<int> nbrs;
+  std::vector<int> nbrs, ballV;
   for (int v : vertices)
   {
     ctx.poll();
@@ -23,7 +24,8 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
     {
       continue;
     }
-    mesh.vertexNeighbours(v, nbrs);
+    mesh.ball(v, ballV);
+    mesh.neighboursFromBall(v, ballV, nbrs);
     std::vector<std::pair<double, int>> order;
     for (int n : nbrs)
     {
@@ -33,7 +35,7 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
     for (const auto& [l, n] : order)
     {
       (void)l;
-      if (collapseEdge(ctx, v, n, minQuality, maxLength))
+      if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV))
       {
         ++removed;
         break;
@@ -45,7 +47,11 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
 
 void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
 {
+  // Each edge is seen from about five tets: deduplicate by hashing first, so only the
+  // distinct edges are sorted (the sort of all tet edges dominated the cycle's bookkeeping).
   std::vector<std::uint64_t> keys;
+  EdgeSet seen;
+  seen.reset(mesh.liveTetCount() * 6 / 5 + 16);
   for (const auto& t : mesh.tets)
   {
     if (t[0] < 0)
@@ -58,13 +64,16 @@ void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<s
       {
         if (mesh.changedSince(t[i], since) || mesh.changedSince(t[j], since))
         {
-          keys.push_back(edgeKey(std::min(t[i], t[j]), std::max(t[i], t[j])));
+          const std::uint64_t k = edgeKey(t[i], t[j]);
+          if (seen.insert(k))
+          {
+            keys.push_back(k);
+          }
         }
       }
     }
   }
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   out.resize(keys.size());
   for (std::size_t k = 0; k < keys.size(); ++k)
   {
