@@ -57,7 +57,7 @@ std::string AdaptStats::toJson() const
   }
   o << (stageSeconds.empty() ? "" : ",") << "\"total\":" << totalSeconds << "}";
   o << ",\"input_vertices\":" << inputVertices << ",\"input_tets\":" << inputTets
-    << ",\"vertices\":" << vertices << ",\"tets\":" << tets << ",\"inserted\":" << inserted
+    << ",\"vertices\":" << vertices << ",\"tets\":" << tets << ",\"inserted\":" << inserted << ",\"placement_used\":" << quoted(placementUsed)
     << ",\"rejected_too_close\":" << rejectedTooClose << ",\"rejected_outside\":" << rejectedOutside
     << ",\"split\":" << split << ",\"collapsed\":" << collapsed << ",\"swapped\":" << swapped
     << ",\"smoothed\":" << smoothed << ",\"ridge_edges\":" << ridgeEdges << ",\"corners\":" << corners

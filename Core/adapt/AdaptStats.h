@@ -20,6 +20,9 @@ struct AdaptStats
   std::size_t vertices = 0;
   std::size_t tets = 0;
   std::size_t inserted = 0;        ///< volume points inserted by placement
+  /// The placement that filled the volume: the requested one, or "standard" after an
+  /// orthogonal lattice that could not grow (see VolumePlacement.h).
+  std::string placementUsed;
   std::size_t rejectedTooClose = 0; ///< placement candidates refused: too close
   std::size_t rejectedOutside = 0;  ///< placement candidates refused: outside / not insertable
   std::size_t split = 0;

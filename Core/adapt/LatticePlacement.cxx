@@ -201,11 +201,36 @@ struct LatticePlan
 /// be grown (polar-1 turns by 45 deg, cube-linear by 0).
 constexpr double kMaxSheetTurnDeg = 10.0;
 
-/// One seed tet per connected component: the component's tet of densest metric.
-std::vector<int> seedTetsOf(MutableTetMesh& mesh)
+/// True when all six lattice steps from the centroid of tet t stay inside the domain, so a
+/// lattice seeded there can grow (a seed in a tet against the boundary, as the densest tet of
+/// a mesh whose points are all on its surface often is, sees its flood die at once).
+bool roomToGrow(AdaptContext& ctx, int t)
 {
+  MutableTetMesh& mesh = ctx.mesh;
+  Vec3 g = Vec3::Zero();
+  for (int v : mesh.tets[t])
+  {
+    g += 0.25 * mesh.points[v];
+  }
+  for (const Vec3& p : orthogonalPlacement(g, ctx.metricAt(g), ctx.options.orthogonalSpacing))
+  {
+    if (locatePoint(mesh, p, t) < 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// One seed tet per connected component: of the component's densest tets, the first with
+/// room for the lattice's first steps (else the densest).
+std::vector<int> seedTetsOf(AdaptContext& ctx)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  constexpr std::size_t kSeedCandidates = 256;
   std::vector<int> component(mesh.tets.size(), -1);
   std::vector<int> seedTets;
+  std::vector<std::pair<double, int>> byDensity;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
     if (!mesh.alive(t) || component[t] >= 0)
@@ -213,8 +238,7 @@ std::vector<int> seedTetsOf(MutableTetMesh& mesh)
       continue;
     }
     const int c = static_cast<int>(seedTets.size());
-    int best = t;
-    double bestDensity = -1.0;
+    byDensity.clear();
     std::vector<int> stack{ t };
     component[t] = c;
     while (!stack.empty())
@@ -232,10 +256,18 @@ std::vector<int> seedTetsOf(MutableTetMesh& mesh)
           stack.push_back(n);
         }
       }
-      if (density > bestDensity || (density == bestDensity && u < best))
+      byDensity.push_back({ -density, u });
+    }
+    // Densest first, ties by tet id: deterministic.
+    const std::size_t k = std::min(kSeedCandidates, byDensity.size());
+    std::partial_sort(byDensity.begin(), byDensity.begin() + static_cast<std::ptrdiff_t>(k), byDensity.end());
+    int best = byDensity.front().second;
+    for (std::size_t i = 0; i < k; ++i)
+    {
+      if (roomToGrow(ctx, byDensity[i].second))
       {
-        bestDensity = density;
-        best = u;
+        best = byDensity[i].second;
+        break;
       }
     }
     seedTets.push_back(best);
@@ -368,7 +400,7 @@ std::size_t placeLattice(AdaptContext& ctx)
   // (seeds at every boundary point would grow lattices at incommensurate offsets that
   // collide). The seed is the centroid of the component's tet of densest metric, so the
   // lattice is regular where the metric asks for most points.
-  const std::vector<int> seedTets = seedTetsOf(mesh);
+  const std::vector<int> seedTets = seedTetsOf(ctx);
   std::deque<int> front;
   const double s = ctx.options.orthogonalSpacing;
   const double minDist = ctx.options.minPointDistance * s;

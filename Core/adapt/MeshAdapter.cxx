@@ -318,7 +318,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
-    const OptimizationBands bands = optimizationBandsFor(options);
+    const OptimizationBands bands = optimizationBandsFor(stats);
     for (int it = 0; it < options.maxIterations; ++it)
     {
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");

@@ -6,6 +6,17 @@
 namespace metricalign
 {
 
+namespace
+{
+/// A lattice that placed fewer than one point per 20 predicted tets (a regular fill places
+/// one per 5-6) did not grow: typically every seed sat against the boundary of a mesh whose
+/// points are all on its surface (Delaunay3D of a surface). The front fills the rest.
+bool latticeCouldNotGrow(const AdaptContext& ctx, std::size_t inserted)
+{
+  return static_cast<double>(inserted) * 20.0 < ctx.stats.predictedTets;
+}
+} // namespace
+
 std::size_t placeVolumePoints(AdaptContext& ctx)
 {
   std::size_t n = 0;
@@ -13,21 +24,29 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
   {
     case PointPlacement::Standard:
       n = placeFromFrontFaces(ctx, false);
+      ctx.stats.placementUsed = "standard";
       break;
     case PointPlacement::Aligned:
       n = placeFromFrontFaces(ctx, true);
+      ctx.stats.placementUsed = "aligned";
       break;
     case PointPlacement::Orthogonal:
       n = placeLattice(ctx);
+      ctx.stats.placementUsed = "orthogonal";
+      if (latticeCouldNotGrow(ctx, n))
+      {
+        n += placeFromFrontFaces(ctx, false);
+        ctx.stats.placementUsed = "standard";
+      }
       break;
   }
   ctx.stats.inserted += n;
   return n;
 }
 
-OptimizationBands optimizationBandsFor(const AdaptOptions& options)
+OptimizationBands optimizationBandsFor(const AdaptStats& stats)
 {
-  return options.placement == PointPlacement::Orthogonal ? latticeOptimizationBands() : OptimizationBands{};
+  return stats.placementUsed == "orthogonal" ? latticeOptimizationBands() : OptimizationBands{};
 }
 
 } // namespace metricalign

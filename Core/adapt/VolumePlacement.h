@@ -9,10 +9,12 @@
 namespace metricalign
 {
 
-/// Runs the placement of ctx.options.placement; returns the number of points inserted.
+/// Runs the placement of ctx.options.placement; returns the number of points inserted and
+/// records the placement used in ctx.stats.placementUsed. An orthogonal lattice that cannot
+/// grow (fewer than one point per 20 predicted tets) is completed by the standard front.
 std::size_t placeVolumePoints(AdaptContext& ctx);
 
-/// The optimisation bands that suit the placement (the lattice keeps wider bands).
-OptimizationBands optimizationBandsFor(const AdaptOptions& options);
+/// The optimisation bands that suit the placement used (the lattice keeps wider bands).
+OptimizationBands optimizationBandsFor(const AdaptStats& stats);
 
 } // namespace metricalign

@@ -200,6 +200,43 @@ if copies.GetNumberOfPoints() <= merged.GetNumberOfPoints():
 case("touching boxes with copied shared points", copies, warning=["coincide", "merged"],
      reference=C.Reference(merged, 2.0))
 
+# A tet mesh whose points are all on its surface (Delaunay3D of a faceted sphere, the usual
+# way to get one in ParaView): the orthogonal lattice has no room to grow from a seed against
+# the surface, so the front fills the volume (said in the summary); no near-flat tet is left.
+from vtkmodules.vtkFiltersCore import vtkDelaunay3D
+from vtkmodules.vtkFiltersSources import vtkSphereSource
+sphere = vtkSphereSource()
+sphere.SetRadius(0.45)
+sphere.SetCenter(0.5, 0.5, 0.5)
+sphere.SetThetaResolution(16)
+sphere.SetPhiResolution(16)
+delaunay = vtkDelaunay3D()
+delaunay.SetInputConnection(sphere.GetOutputPort())
+delaunay.Update()
+ball = vtkUnstructuredGrid()
+ball.DeepCopy(delaunay.GetOutput())
+ball.GetPointData().Initialize()
+ball_volume = abs(C.signed_volumes(C.points_of(ball), C.tets_of(ball)[0])).sum()
+polar = simple.AnalyticMetric(Input=T.producer(ball))
+polar.MetricKind = "Polar 1"
+polar.H0 = 0.02
+run = C.run_mesher(polar, Placement="Orthogonal")
+# The facets meet at ~22 deg (no ridges at the 30 deg default), so boundary collapses cut
+# chords: the volume is checked to 1% instead of exactly.
+bad = run.errors or C.validate(run.mesh, C.Reference(ball, ball_volume), "sphere", check_volume=False)
+if not bad:
+    volume = abs(C.signed_volumes(C.points_of(run.mesh), C.tets_of(run.mesh)[0])).sum()
+    adapt = C.summary(run.mesh)
+    if abs(volume - ball_volume) > 0.01 * ball_volume:
+        bad.append("sphere: volume %.6f, the input's %.6f" % (volume, ball_volume))
+    if adapt.get("placement_used") != "standard":
+        bad.append("sphere: expected the front to fill in, placement_used = %r" % adapt.get("placement_used"))
+    if not adapt.get("quality_min", 0.0) > 0.05:
+        bad.append("sphere: minimum quality %r, a near-flat tet is left" % adapt.get("quality_min"))
+print("%-42s %6.2fs %7d tets  %s" % ("Delaunay3D sphere (all points on surface)", run.seconds,
+                                     run.mesh.GetNumberOfCells(), "OK" if not bad else "FAILED"))
+failures.extend(bad)
+
 # Inverted input cells: one tet, then every tet, given with negative orientation.
 for label, which in [("one inverted input tet", [17]), ("all input tets inverted", None)]:
     g = box()
