@@ -275,6 +275,62 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
   return seedTets;
 }
 
+/// Re-seeds where the lattice did not reach (a flood can die against the boundary or be cut
+/// off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is clear
+/// of every point by two metric units, is inserted (weight `heavy`) and handed to
+/// `startFlood`. Smaller gaps are left to the optimisation's splits: a second lattice there
+/// would collide with the first. Tets are scanned in index order (deterministic). Returns the
+/// number of seeds inserted.
+template <class StartFlood>
+std::size_t reseedUnreached(AdaptContext& ctx, double heavy, StartFlood startFlood)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::size_t inserted = 0;
+  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
+  {
+    std::size_t seeded = 0;
+    const int nt = static_cast<int>(mesh.tets.size());
+    for (int t = 0; t < nt; ++t)
+    {
+      ctx.poll();
+      if (!mesh.alive(t))
+      {
+        continue;
+      }
+      const auto& v = mesh.tets[t];
+      double longest = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        for (int j = i + 1; j < 4; ++j)
+        {
+          longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
+        }
+      }
+      if (longest <= 4.0)
+      {
+        continue;
+      }
+      Vec3 g = Vec3::Zero();
+      for (int w : v)
+      {
+        g += 0.25 * mesh.points[w];
+      }
+      int pv = -1;
+      if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
+      {
+        ++inserted;
+        ++seeded;
+        startFlood(pv);
+      }
+    }
+    if (seeded == 0)
+    {
+      break;
+    }
+  }
+  return inserted;
+}
+
 /// The point-local flood (each point proposes its six steps along its own principal
 /// directions), for metrics whose frame turns over the seed's sheet.
 std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
@@ -339,55 +395,12 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
     }
   };
   flood();
-  // Re-seed where the lattice did not reach (a flood can die against the boundary or be
-  // cut off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is
-  // clear of every point by two metric units, starts a new flood. (Smaller gaps are left to
-  // the optimisation's splits: a second lattice there would collide with the first.) Tets are scanned in index order (deterministic).
-  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
-  {
-    std::size_t seeded = 0;
-    const int nt = static_cast<int>(mesh.tets.size());
-    for (int t = 0; t < nt; ++t)
-    {
-      ctx.poll();
-      if (!mesh.alive(t))
-      {
-        continue;
-      }
-      const auto& v = mesh.tets[t];
-      double longest = 0.0;
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
-        }
-      }
-      if (longest <= 4.0)
-      {
-        continue;
-      }
-      Vec3 g = Vec3::Zero();
-      for (int w : v)
-      {
-        g += 0.25 * mesh.points[w];
-      }
-      int pv = -1;
-      if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
-      {
-        ++inserted;
-        ++seeded;
-        parity.resize(mesh.points.size(), -1);
-        parity[pv] = 0;
-        front.push_back(pv);
-        flood();
-      }
-    }
-    if (seeded == 0)
-    {
-      break;
-    }
-  }
+  inserted += reseedUnreached(ctx, heavy, [&](int pv) {
+    parity.resize(mesh.points.size(), -1);
+    parity[pv] = 0;
+    front.push_back(pv);
+    flood();
+  });
   return inserted;
 }
 
@@ -655,55 +668,12 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
   };
   front.clear();
-  // Re-seed where the lattice did not reach (a flood can die against the boundary or be
-  // cut off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is
-  // clear of every point by two metric units, starts a new flood. (Smaller gaps are left to
-  // the optimisation's splits: a second lattice there would collide with the first.) Tets are scanned in index order (deterministic).
-  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
-  {
-    std::size_t seeded = 0;
-    const int nt = static_cast<int>(mesh.tets.size());
-    for (int t = 0; t < nt; ++t)
-    {
-      ctx.poll();
-      if (!mesh.alive(t))
-      {
-        continue;
-      }
-      const auto& v = mesh.tets[t];
-      double longest = 0.0;
-      for (int i = 0; i < 4; ++i)
-      {
-        for (int j = i + 1; j < 4; ++j)
-        {
-          longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
-        }
-      }
-      if (longest <= 4.0)
-      {
-        continue;
-      }
-      Vec3 g = Vec3::Zero();
-      for (int w : v)
-      {
-        g += 0.25 * mesh.points[w];
-      }
-      int pv = -1;
-      if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
-      {
-        ++inserted;
-        ++seeded;
-        parity.resize(mesh.points.size(), -1);
-        parity[pv] = 0;
-        front.push_back(pv);
-        flood();
-      }
-    }
-    if (seeded == 0)
-    {
-      break;
-    }
-  }
+  inserted += reseedUnreached(ctx, heavy, [&](int pv) {
+    parity.resize(mesh.points.size(), -1);
+    parity[pv] = 0;
+    front.push_back(pv);
+    flood();
+  });
   return inserted;
 }
 } // namespace metricalign
