@@ -51,7 +51,9 @@
           Point placement. Standard: the ideal point of a front face along its metric normal.
           Aligned: along the metric principal direction nearest that normal. Orthogonal:
           right-angle placement along the principal directions, giving quasi-structured,
-          metric-aligned elements. Default Orthogonal.
+          metric-aligned elements; where the lattice cannot grow (a mesh whose points are all
+          on its surface, as Delaunay 3D makes), the standard front completes the fill and the
+          summary's "placement_used" says so. Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle"
