@@ -23,8 +23,10 @@ for pass in $(seq 1 "$PASSES"); do
     --placement "$PLACEMENT" --json "$OUT/polar1_adapt_pass$pass.json" > /dev/null
   "$cli" analytic "$OUT/polar1_adapted.vtu" --kind polar-1 --h0 "$H0" --h 0.1 \
     -o "$OUT/polar1_pass$pass.vtu"
-  echo "pass $pass: $(grep -E '"(tets|edges_in_band|quality_mean|aligned_edge_fraction)"' \
-    "$OUT/polar1_adapt_pass$pass.json" | tr -d '\n ' )"
+  python3 -c 'import json, sys; q = json.load(open(sys.argv[1]))
+print("pass %s: %d tets, %.2f%% of edges in band, quality mean %.3f min %.3f, %.1f%% aligned, %.1f s" % (
+    sys.argv[2], q["tets"], 100 * q["edges_in_band"], q["quality_mean"], q["quality_min"],
+    100 * q["aligned_edge_fraction"], q["seconds_total"]))' "$OUT/polar1_adapt_pass$pass.json" "$pass"
 done
 cp "$OUT/polar1_pass$PASSES.vtu" "$OUT/polar1_mesh.vtu"
 "$cli" quality "$OUT/polar1_mesh.vtu" --json "$OUT/polar1_quality.json" > /dev/null
