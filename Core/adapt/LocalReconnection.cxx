@@ -11,6 +11,19 @@ namespace metricalign
 
 namespace
 {
+/// Tets around edge (a, b): walked from startTet when given (>= 0, must contain the edge).
+void shellOf(MutableTetMesh& mesh, int a, int b, int startTet, std::vector<int>& shell)
+{
+  if (startTet >= 0)
+  {
+    mesh.shellFrom(startTet, a, b, shell);
+  }
+  else
+  {
+    mesh.shell(a, b, shell);
+  }
+}
+
 /// Ordered ring of the shell of (a, b) such that tets (a, b, c_i, c_{i+1}) are the stored
 /// positive tets. Returns false for a boundary edge or an open shell.
 bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& shell, std::vector<int>& ring)
@@ -206,14 +219,7 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
 {
   std::vector<int> shell;
-  if (startTet >= 0)
-  {
-    ctx.mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    ctx.mesh.shell(a, b, shell);
-  }
+  shellOf(ctx.mesh, a, b, startTet, shell);
   return swapEdgeShell(ctx, a, b, minGain, shell);
 }
 
@@ -423,14 +429,7 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
 bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
 {
   std::vector<int> shell;
-  if (startTet >= 0)
-  {
-    ctx.mesh.shellFrom(startTet, a, b, shell);
-  }
-  else
-  {
-    ctx.mesh.shell(a, b, shell);
-  }
+  shellOf(ctx.mesh, a, b, startTet, shell);
   return swapBoundaryEdgeShell(ctx, a, b, minGain, shell);
 }
 
