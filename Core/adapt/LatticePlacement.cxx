@@ -275,6 +275,32 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
   return seedTets;
 }
 
+/// Breadth-first lattice flood: each queued point, while it is alive, offers its six steps
+/// along its principal directions to `tryCandidate(v, p)`, which queues what it inserts.
+template <class TryCandidate>
+void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, TryCandidate tryCandidate)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  while (!front.empty() && mesh.points.size() < ctx.maxVertices)
+  {
+    const int v = front.front();
+    front.pop_front();
+    if (mesh.vertexTet[v] < 0)
+    {
+      continue;
+    }
+    for (const Vec3& p : orthogonalPlacement(mesh.points[v], mesh.metrics[v], spacing))
+    {
+      ctx.poll();
+      if (mesh.vertexTet[v] < 0)
+      {
+        break;
+      }
+      tryCandidate(v, p);
+    }
+  }
+}
+
 /// Re-seeds where the lattice did not reach (a flood can die against the boundary or be cut
 /// off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is clear
 /// of every point by two metric units, is inserted (weight `heavy`) and handed to
@@ -364,35 +390,19 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
   }
   std::size_t inserted = 0;
   auto flood = [&]() {
-    while (!front.empty() && mesh.points.size() < ctx.maxVertices)
-    {
-      const int v = front.front();
-      front.pop_front();
-      if (mesh.vertexTet[v] < 0)
+    floodFrom(ctx, front, s, [&](int v, const Vec3& p) {
+      int pv = -1;
+      const int par = parity[v] == 0 ? 1 : 0;
+      const InsertStatus st = insertPoint(ctx, p, mesh.vertexTet[v], minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
+      countInsertStatus(ctx.stats, st);
+      if (st == InsertStatus::Inserted)
       {
-        continue;
+        ++inserted;
+        parity.resize(mesh.points.size(), -1);
+        parity[pv] = static_cast<signed char>(par);
+        front.push_back(pv);
       }
-      const std::array<Vec3, 6> cand = orthogonalPlacement(mesh.points[v], mesh.metrics[v], s);
-      for (const Vec3& p : cand)
-      {
-        ctx.poll();
-        if (mesh.vertexTet[v] < 0)
-        {
-          break;
-        }
-        int pv = -1;
-        const int par = parity[v] == 0 ? 1 : 0;
-        const InsertStatus st = insertPoint(ctx, p, mesh.vertexTet[v], minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
-        countInsertStatus(ctx.stats, st);
-        if (st == InsertStatus::Inserted)
-        {
-          ++inserted;
-          parity.resize(mesh.points.size(), -1);
-          parity[pv] = static_cast<signed char>(par);
-          front.push_back(pv);
-        }
-      }
-    }
+    });
   };
   flood();
   inserted += reseedUnreached(ctx, heavy, [&](int pv) {
@@ -642,30 +652,14 @@ std::size_t placeLattice(AdaptContext& ctx)
   }
   // Re-seed where the lattice did not reach: the point-local flood from there.
   auto flood = [&]() {
-    const double sp = ctx.options.orthogonalSpacing;
-    while (!front.empty() && mesh.points.size() < ctx.maxVertices)
-    {
-      const int v = front.front();
-      front.pop_front();
-      if (mesh.vertexTet[v] < 0)
-      {
-        continue;
-      }
-      const std::array<Vec3, 6> cand = orthogonalPlacement(mesh.points[v], mesh.metrics[v], sp);
-      for (const Vec3& p : cand)
-      {
-        if (mesh.vertexTet[v] < 0)
-        {
-          break;
-        }
-        LatticeNode node;
-        node.p = p;
-        node.tet = mesh.vertexTet[v];
-        node.parity = parity[v] == 0 ? 1 : 0;
-        node.e = seedFrame(mesh.metrics[v]);
-        tryInsert(node);
-      }
-    }
+    floodFrom(ctx, front, ctx.options.orthogonalSpacing, [&](int v, const Vec3& p) {
+      LatticeNode node;
+      node.p = p;
+      node.tet = mesh.vertexTet[v];
+      node.parity = parity[v] == 0 ? 1 : 0;
+      node.e = seedFrame(mesh.metrics[v]);
+      tryInsert(node);
+    });
   };
   front.clear();
   inserted += reseedUnreached(ctx, heavy, [&](int pv) {
