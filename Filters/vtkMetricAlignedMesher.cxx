@@ -272,6 +272,7 @@ int vtkMetricAlignedMesher::RequestData(
   }
   AdaptOptions options;
   options.placement = static_cast<PointPlacement>(this->Placement);
+  options.inputPoints = static_cast<metricalign::InputPoints>(this->InputPoints);
   options.featureAngleDeg = this->FeatureAngle;
   options.keepInputBoundary = this->KeepInputBoundary;
   options.maxIterations = this->MaximumIterations;
@@ -369,6 +370,7 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Placement: " << this->Placement << "\n";
+  os << indent << "InputPoints: " << this->InputPoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepInputBoundary: " << this->KeepInputBoundary << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";

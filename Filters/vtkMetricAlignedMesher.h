@@ -41,6 +41,23 @@ public:
   vtkGetMacro(Placement, int);
   ///@}
 
+  enum InputPointsModes
+  {
+    INPUT_POINTS_AUTO = 0,
+    INPUT_POINTS_REPLACE = 1,
+    INPUT_POINTS_KEEP = 2
+  };
+
+  ///@{
+  /// What happens to the input's interior points. AUTO (default) keeps them and adapts the
+  /// mesh in place when the input already conforms to the metric (>= 90% of its edges in
+  /// [1/sqrt2, sqrt2], worst quality >= 0.1, and >= 40% of its edges aligned for ORTHOGONAL
+  /// placement), as the previous pass of an adaptation loop does; otherwise the volume is
+  /// re-placed. REPLACE always re-places; KEEP always adapts in place.
+  vtkSetClampMacro(InputPoints, int, INPUT_POINTS_AUTO, INPUT_POINTS_KEEP);
+  vtkGetMacro(InputPoints, int);
+  ///@}
+
   ///@{
   /// Boundary edges whose faces meet at more than this angle (degrees) are ridges, kept
   /// exactly. Range [0, 180]; default 30.
@@ -113,6 +130,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Placement = ORTHOGONAL;
+  int InputPoints = INPUT_POINTS_AUTO;
   double FeatureAngle = 30.0;
   bool KeepInputBoundary = false;
   int MaximumIterations = 10;

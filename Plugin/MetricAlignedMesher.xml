@@ -56,6 +56,25 @@
           summary's "placement_used" says so. Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="InputPoints" label="Input Points" command="SetInputPoints"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Replace"/>
+          <Entry value="2" text="Keep"/>
+        </EnumerationDomain>
+        <Documentation>
+          What happens to the input's interior points. Auto: kept, and the mesh adapted in
+          place by split, collapse, swap and smoothing, when the input already conforms to the
+          metric (at least 90% of its edges in [1/sqrt2, sqrt2], worst quality at least 0.1,
+          and for Orthogonal placement at least 40% of its edges aligned), as the previous
+          pass of an adaptation loop does; otherwise removed and the volume re-placed by the
+          Placement strategy. Replace: always re-placed. Keep: always adapted in place. The
+          summary says which happened ("input_points_kept") and the input's measured
+          conformity ("input_edges_in_band", "input_quality_min", "input_aligned").
+          Default Auto.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="FeatureAngle" label="Feature Angle" command="SetFeatureAngle"
         number_of_elements="1" default_values="30">
         <DoubleRangeDomain name="range" min="0" max="180"/>

@@ -13,9 +13,20 @@ enum class PointPlacement
   Orthogonal ///< right-angle advancing point: unit steps along the principal directions
 };
 
+/// What happens to the input's interior points (see InputConformity.h).
+enum class InputPoints
+{
+  Auto,    ///< kept when the input already conforms to the metric, else replaced
+  Replace, ///< always removed and the volume re-placed by the placement strategy
+  Keep     ///< always kept: the mesh is adapted in place by the optimisation cycles only
+};
+
 struct AdaptOptions
 {
   PointPlacement placement = PointPlacement::Orthogonal;
+  /// Auto keeps the input's points when >= 90% of its edges are in [1/sqrt2, sqrt2], its worst
+  /// quality is >= 0.1 and, for orthogonal placement, >= 40% of its edges are aligned.
+  InputPoints inputPoints = InputPoints::Auto;
   /// Boundary edges whose faces' normals differ by more than this are ridges [0, 180] deg.
   double featureAngleDeg = 30.0;
   /// Freeze the input boundary surface (no boundary point added, moved or removed).

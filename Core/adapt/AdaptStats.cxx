@@ -58,6 +58,9 @@ std::string AdaptStats::toJson() const
   o << (stageSeconds.empty() ? "" : ",") << "\"total\":" << totalSeconds << "}";
   o << ",\"input_vertices\":" << inputVertices << ",\"input_tets\":" << inputTets
     << ",\"vertices\":" << vertices << ",\"tets\":" << tets << ",\"inserted\":" << inserted << ",\"placement_used\":" << quoted(placementUsed)
+    << ",\"input_points_kept\":" << (inputPointsKept ? "true" : "false")
+    << ",\"input_edges_in_band\":" << inputEdgesInBand << ",\"input_quality_min\":" << inputMinQuality
+    << ",\"input_aligned\":" << inputAligned
     << ",\"rejected_too_close\":" << rejectedTooClose << ",\"rejected_outside\":" << rejectedOutside
     << ",\"split\":" << split << ",\"collapsed\":" << collapsed << ",\"swapped\":" << swapped
     << ",\"smoothed\":" << smoothed << ",\"ridge_edges\":" << ridgeEdges << ",\"corners\":" << corners

@@ -23,6 +23,13 @@ struct AdaptStats
   /// The placement that filled the volume: the requested one, or "standard" after an
   /// orthogonal lattice that could not grow (see VolumePlacement.h).
   std::string placementUsed;
+  /// The input's interior points were kept and adapted in place (no placement ran); then
+  /// placementUsed is "input". Input conformity as measured before adapting (InputConformity.h;
+  /// inputAligned -1 when not measured).
+  bool inputPointsKept = false;
+  double inputEdgesInBand = 0.0;
+  double inputMinQuality = 0.0;
+  double inputAligned = -1.0;
   std::size_t rejectedTooClose = 0; ///< placement candidates refused: too close
   std::size_t rejectedOutside = 0;  ///< placement candidates refused: outside / not insertable
   std::size_t split = 0;

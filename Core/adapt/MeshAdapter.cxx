@@ -2,6 +2,7 @@
 
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
+#include "adapt/InputConformity.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/MutableTetMesh.h"
 #include "adapt/Predicates.h"
@@ -183,6 +184,24 @@ void extract(MutableTetMesh& mesh, AdaptResult& r)
     }
   }
 }
+/// Measures the input's conformity into the stats and applies options.inputPoints.
+bool decideInputPoints(AdaptContext& ctx)
+{
+  const AdaptOptions& options = ctx.options;
+  AdaptStats& stats = ctx.stats;
+  const bool orthogonal = options.placement == PointPlacement::Orthogonal;
+  const InputConformity c = measureInputConformity(ctx, orthogonal);
+  stats.inputEdgesInBand = c.edgesInBand;
+  stats.inputMinQuality = c.minQuality;
+  stats.inputAligned = c.aligned;
+  stats.inputPointsKept = options.inputPoints == InputPoints::Keep ||
+    (options.inputPoints == InputPoints::Auto && conformsEnough(c, orthogonal));
+  if (stats.inputPointsKept)
+  {
+    stats.placementUsed = "input";
+  }
+  return stats.inputPointsKept;
+}
 } // namespace
 
 double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
@@ -277,6 +296,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       result.message = o.str();
       return result;
     }
+    const bool keepPoints = decideInputPoints(ctx);
     const double predictedVertices = stats.predictedTets / 5.0;
     ctx.maxVertices = pts.size() + static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
 
@@ -301,7 +321,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       }
       return coarse;
     };
-    for (int round = 0; round < 3; ++round)
+    for (int round = 0; round < 3 && !keepPoints; ++round)
     {
       // Any valid tet will do here: the region is re-meshed by the placement.
       if (removeVertices(ctx, coarsePoints(), 0.0, 1e300) == 0)
@@ -310,15 +330,21 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       }
     }
 
+    // Every stage is timed even when kept points skip it: the summary keeps one shape.
     timer.begin("placement", 0.2);
-    placeVolumePoints(ctx);
-
+    if (!keepPoints)
+    {
+      placeVolumePoints(ctx);
+    }
     timer.begin("cleanup_after_placement", 0.5);
-    removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
+    if (!keepPoints)
+    {
+      removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
+    }
     ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
-    const OptimizationBands bands = optimizationBandsFor(stats);
+    const OptimizationBands bands = optimizationBandsFor(stats, options);
     for (int it = 0; it < options.maxIterations; ++it)
     {
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");

@@ -1,6 +1,7 @@
 #include "adapt/VolumePlacement.h"
 
 #include "adapt/FrontPlacement.h"
+#include "adapt/InputConformity.h"
 #include "adapt/LatticePlacement.h"
 
 namespace metricalign
@@ -44,9 +45,13 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
   return n;
 }
 
-OptimizationBands optimizationBandsFor(const AdaptStats& stats)
+OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options)
 {
-  return stats.placementUsed == "orthogonal" ? latticeOptimizationBands() : OptimizationBands{};
+  // A kept input is treated as a lattice when orthogonal placement was asked for and the
+  // input was aligned enough to be kept under Auto's rule (the previous orthogonal pass).
+  const bool keptLattice = stats.inputPointsKept && options.placement == PointPlacement::Orthogonal &&
+    stats.inputAligned >= ConformityThresholds{}.aligned;
+  return stats.placementUsed == "orthogonal" || keptLattice ? latticeOptimizationBands() : OptimizationBands{};
 }
 
 } // namespace metricalign

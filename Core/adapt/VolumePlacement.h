@@ -14,7 +14,8 @@ namespace metricalign
 /// grow (fewer than one point per 20 predicted tets) is completed by the standard front.
 std::size_t placeVolumePoints(AdaptContext& ctx);
 
-/// The optimisation bands that suit the placement used (the lattice keeps wider bands).
-OptimizationBands optimizationBandsFor(const AdaptStats& stats);
+/// The optimisation bands that suit the placement used (the lattice keeps wider bands; so
+/// does a kept input that Auto's rule judged aligned, under orthogonal placement).
+OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options);
 
 } // namespace metricalign

@@ -38,6 +38,15 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
     mesher->SetPlacement(vtkMetricAlignedMesher::ORTHOGONAL);
   else
     throw std::runtime_error("unknown --placement '" + placement + "'");
+  const std::string inputPoints = args.get("--input-points", "auto");
+  if (inputPoints == "auto")
+    mesher->SetInputPoints(vtkMetricAlignedMesher::INPUT_POINTS_AUTO);
+  else if (inputPoints == "replace")
+    mesher->SetInputPoints(vtkMetricAlignedMesher::INPUT_POINTS_REPLACE);
+  else if (inputPoints == "keep")
+    mesher->SetInputPoints(vtkMetricAlignedMesher::INPUT_POINTS_KEEP);
+  else
+    throw std::runtime_error("unknown --input-points '" + inputPoints + "' (auto, replace or keep)");
   if (args.has("--feature-angle"))
     mesher->SetFeatureAngle(args.number("--feature-angle", 30.0));
   if (args.has("--max-iterations"))

@@ -17,7 +17,8 @@ const Command kCommands[] = {
   { "quality", "metricalign quality MESH [--metric ARRAY] [--json FILE]", runQualityCommand },
   { "adapt",
     "metricalign adapt IN [--metric ARRAY] -o OUT.vtu [--placement standard|aligned|orthogonal]\n"
-    "            [--json FILE] [--feature-angle DEG] [--keep-boundary] [--max-iterations N]\n"
+    "            [--input-points auto|replace|keep] [--json FILE] [--feature-angle DEG]\n"
+    "            [--keep-boundary] [--max-iterations N]\n"
     "            [--allow-large] [--quality] [--repair]",
     runAdaptCommand },
   { "analytic",

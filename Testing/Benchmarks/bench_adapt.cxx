@@ -3,7 +3,8 @@
 // vertices; each pass's output with the analytic metric re-evaluated at its points is the next
 // pass's input; up to --passes passes (stops early once the tet count changes < 2%).
 // Usage: bench_adapt [--case cube-linear|polar-1|all] [--h0 X|all] [--placement
-//   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--background] [--scaling] [--quick]
+//   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep]
+//   [--background] [--scaling]
 // Default: cube-linear and polar-1 at h0 = 0.01, every placement, 3 passes (about 1-2 min).
 #include "../Core/test_adapt_meshes.h"
 
@@ -61,7 +62,7 @@ struct PassFigures
 };
 
 void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, PointPlacement placement,
-  int passes, bool background, int iters)
+  int passes, bool background, int iters, InputPoints inputPoints)
 {
   const AnalyticMetric analytic(kind, h0, 0.1);
   testmesh::Mesh box = testmesh::box(10, 10, 10);
@@ -84,6 +85,7 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     background ? "40^3 BackgroundMesh (interpolated)" : "AnalyticMetric (direct)");
   AdaptOptions opt;
   opt.placement = placement;
+  opt.inputPoints = inputPoints;
   if (iters >= 0)
     opt.maxIterations = iters;
   std::size_t lastTets = 0;
@@ -117,7 +119,7 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
       pass, sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb(), peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets,
       100 * s.edgesInBand, s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
       s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold, v.volume);
-    std::printf("   stages:");
+    std::printf("   %s | stages:", r.stats.inputPointsKept ? "input points kept" : ("placed: " + r.stats.placementUsed).c_str());
     for (const auto& [name, t] : r.stats.stageSeconds)
       std::printf(" %s %.2f", name.c_str(), t);
     std::printf(" | split %.2f collapse %.2f swap %.2f smooth %.2f", r.stats.splitSeconds, r.stats.collapseSeconds,
@@ -193,6 +195,7 @@ int main(int argc, char** argv)
   int passes = 3;
   int iters = -1;
   bool background = false, scaling = false;
+  InputPoints inputPoints = InputPoints::Auto;
   for (int i = 1; i < argc; ++i)
   {
     const std::string a = argv[i];
@@ -207,6 +210,11 @@ int main(int argc, char** argv)
       passes = std::stoi(next());
     else if (a == "--iters")
       iters = std::stoi(next());
+    else if (a == "--input-points")
+    {
+      const std::string v = next();
+      inputPoints = v == "keep" ? InputPoints::Keep : v == "replace" ? InputPoints::Replace : InputPoints::Auto;
+    }
     else if (a == "--background")
       background = true;
     else if (a == "--scaling")
@@ -214,7 +222,8 @@ int main(int argc, char** argv)
     else
     {
       std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
-                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--background] [--scaling]\n",
+                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep] "
+                  "[--background] [--scaling]\n",
         argv[0]);
       return a == "--help" ? 0 : 1;
     }
@@ -244,6 +253,6 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(name, kind, h0, p, passes, background, iters);
+        runCase(name, kind, h0, p, passes, background, iters, inputPoints);
   return 0;
 }

@@ -325,5 +325,28 @@ if not s or abs(s.get("predicted_tets", 0) - 8.49 * 125.0) > 0.01 * 8.49 * 125.0
     bad.append("uniform h=0.2: predicted_tets %s, expected 8.49 x 125 = 1061" % (s or {}).get("predicted_tets"))
 note("predicted-size refusal", bad)
 
+# 8. Input Points: a second pass on the first pass's output (the metric re-evaluated on it, as an
+# adaptation loop does) keeps its points under Auto and adapts it in place; Replace re-places.
+first_pass = simple.MetricAlignedMesher(Input=metric, Placement="Standard")
+again = simple.AnalyticMetric(Input=first_pass, MetricKind="Cube Linear", H0=0.05, H=0.2)
+bad = []
+for mode, kept in [("Auto", True), ("Replace", False), ("Keep", True)]:
+    run = C.run_mesher(again, Placement="Standard", InputPoints=mode)
+    if run.errors:
+        bad.append("InputPoints=%s: %s" % (mode, run.errors))
+        continue
+    bad += ["InputPoints=%s: %s" % (mode, f) for f in C.validate(run.mesh, reference)]
+    s = C.summary(run.mesh)
+    if s.get("input_points_kept") is not kept:
+        bad.append("InputPoints=%s: input_points_kept %r, expected %r (input in band %s)" % (
+            mode, s.get("input_points_kept"), kept, s.get("input_edges_in_band")))
+    if kept and (s.get("inserted") != 0 or s.get("placement_used") != "input"):
+        bad.append("InputPoints=%s: kept points must insert none (inserted %s, placement_used %r)" % (
+            mode, s.get("inserted"), s.get("placement_used")))
+    if not 0.9 <= s.get("input_edges_in_band", 0) <= 1.0:
+        bad.append("InputPoints=%s: input_edges_in_band %s, a first pass's output is >= 0.9" % (
+            mode, s.get("input_edges_in_band")))
+note("Input Points Auto / Replace / Keep", bad)
+
 C.report(failures, T.fail)
 print("test_mesher_user: OK")

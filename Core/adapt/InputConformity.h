@@ -1,0 +1,41 @@
+/// \file InputConformity.h
+/// \brief How well the input mesh already fits the metric, and whether to keep its points.
+///
+/// The adapter normally re-places the volume points (its placement strategies). An input that
+/// already conforms - typically the previous pass of an adaptation loop, re-evaluated with a
+/// close metric - is better adapted in place by the optimisation cycles alone: re-placing
+/// throws away a mesh the optimiser would only have to rebuild, at 2-4x the cost, and an
+/// orthogonal lattice would be rebuilt with new seams.
+#pragma once
+
+#include "adapt/AdaptContext.h"
+
+namespace metricalign
+{
+
+struct InputConformity
+{
+  double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2]
+  double minQuality = 0.0;  ///< worst mean ratio
+  double aligned = -1.0;    ///< share of edges within 10 deg of a principal axis (-1: not measured)
+};
+
+/// Conformity thresholds of InputPoints::Auto.
+struct ConformityThresholds
+{
+  double edgesInBand = 0.9;
+  double minQuality = 0.1;
+  /// Orthogonal placement only: a mesh below this would keep its chance orientation.
+  double aligned = 0.4;
+};
+
+/// Measures the input as built in ctx.mesh (vertex metrics set). The aligned share is measured
+/// only when `withAlignment` and the band and quality thresholds pass (it is the costly part).
+InputConformity measureInputConformity(AdaptContext& ctx, bool withAlignment,
+  const ConformityThresholds& thresholds = ConformityThresholds{});
+
+/// Auto's decision: every measured figure at or above its threshold.
+bool conformsEnough(const InputConformity& c, bool needAlignment,
+  const ConformityThresholds& thresholds = ConformityThresholds{});
+
+} // namespace metricalign

@@ -1,0 +1,121 @@
+// Tests of InputPoints (Auto / Replace / Keep) and the input conformity it is decided on.
+#include "test_adapt_meshes.h"
+
+#include "adapt/MeshAdapter.h"
+#include "metric/AnalyticMetric.h"
+
+#include <gtest/gtest.h>
+
+using namespace metricalign;
+
+namespace
+{
+AdaptResult adapt(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
+  const MetricField& metric, PointPlacement placement, InputPoints inputPoints)
+{
+  AdaptInput in;
+  in.points = &points;
+  in.tets = &tets;
+  in.metric = &metric;
+  AdaptOptions o;
+  o.placement = placement;
+  o.inputPoints = inputPoints;
+  NullProgress np;
+  return adaptMesh(in, o, np);
+}
+
+void expectValidBox(const AdaptResult& r)
+{
+  ASSERT_TRUE(r.ok) << r.message;
+  const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+  EXPECT_EQ(v.nonPositive, 0u);
+  EXPECT_EQ(v.nonManifold, 0u);
+  EXPECT_NEAR(v.volume, 1.0, 1e-9);
+}
+
+/// One standard pass from the coarse box: an input that conforms to `metric`.
+AdaptResult adaptedBox(const MetricField& metric)
+{
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  return adapt(box.points, box.tets, metric, PointPlacement::Standard, InputPoints::Replace);
+}
+} // namespace
+
+TEST(InputConformity, AutoKeepsTheInputOfASecondPassAndAdaptsItInPlace)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const AdaptResult first = adaptedBox(metric);
+  expectValidBox(first);
+  ASSERT_GT(first.stats.edgesInBand, 0.9);
+  const AdaptResult second = adapt(first.points, first.tets, metric, PointPlacement::Standard, InputPoints::Auto);
+  expectValidBox(second);
+  EXPECT_TRUE(second.stats.inputPointsKept);
+  EXPECT_EQ(second.stats.placementUsed, "input");
+  EXPECT_EQ(second.stats.inserted, 0u);
+  EXPECT_NEAR(second.stats.inputEdgesInBand, first.stats.edgesInBand, 1e-12);
+  EXPECT_NEAR(second.stats.inputMinQuality, first.stats.minQuality, 1e-12);
+  EXPECT_LT(second.stats.inputAligned, 0.0) << "alignment is measured for orthogonal placement only";
+  // In place, the optimiser only improves what it was given.
+  EXPECT_GE(second.stats.edgesInBand, first.stats.edgesInBand - 0.01);
+  EXPECT_GE(second.stats.minQuality, 0.5 * first.stats.minQuality);
+}
+
+TEST(InputConformity, AutoReplacesTheCoarseStartMesh)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AdaptResult r = adapt(box.points, box.tets, metric, PointPlacement::Standard, InputPoints::Auto);
+  expectValidBox(r);
+  EXPECT_FALSE(r.stats.inputPointsKept);
+  EXPECT_EQ(r.stats.placementUsed, "standard");
+  EXPECT_GT(r.stats.inserted, 0u);
+  EXPECT_LT(r.stats.inputEdgesInBand, 0.9);
+}
+
+TEST(InputConformity, ReplaceReplacesEvenAConformingInput)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const AdaptResult first = adaptedBox(metric);
+  const AdaptResult second = adapt(first.points, first.tets, metric, PointPlacement::Standard, InputPoints::Replace);
+  expectValidBox(second);
+  EXPECT_FALSE(second.stats.inputPointsKept);
+  EXPECT_GT(second.stats.inserted, 0u);
+}
+
+TEST(InputConformity, KeepAdaptsTheCoarseStartMeshByLocalOperationsOnly)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.2, 0.2);
+  const testmesh::Mesh box = testmesh::box(3, 3, 3);
+  const AdaptResult r = adapt(box.points, box.tets, metric, PointPlacement::Standard, InputPoints::Keep);
+  expectValidBox(r);
+  EXPECT_TRUE(r.stats.inputPointsKept);
+  EXPECT_EQ(r.stats.inserted, 0u);
+  EXPECT_GT(r.stats.split, 0u);
+  EXPECT_GT(r.stats.edgesInBand, r.stats.inputEdgesInBand + 0.3);
+}
+
+TEST(InputConformity, OrthogonalAutoReplacesAConformingButUnalignedInput)
+{
+  // Isotropic-looking in two directions but with distinct sizes: chance alignment is low.
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const AdaptResult first = adaptedBox(metric);
+  ASSERT_GT(first.stats.edgesInBand, 0.9);
+  const AdaptResult second = adapt(first.points, first.tets, metric, PointPlacement::Orthogonal, InputPoints::Auto);
+  expectValidBox(second);
+  EXPECT_GE(second.stats.inputAligned, 0.0);
+  EXPECT_LT(second.stats.inputAligned, 0.4);
+  EXPECT_FALSE(second.stats.inputPointsKept);
+}
+
+TEST(InputConformity, OrthogonalAutoKeepsItsOwnLattice)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AdaptResult first = adapt(box.points, box.tets, metric, PointPlacement::Orthogonal, InputPoints::Auto);
+  expectValidBox(first);
+  ASSERT_EQ(first.stats.placementUsed, "orthogonal");
+  const AdaptResult second = adapt(first.points, first.tets, metric, PointPlacement::Orthogonal, InputPoints::Auto);
+  expectValidBox(second);
+  EXPECT_GE(second.stats.inputAligned, 0.4);
+  EXPECT_TRUE(second.stats.inputPointsKept);
+}
