@@ -21,6 +21,7 @@ OptimizationBands latticeOptimizationBands()
   bands.maxCollapsedLength = 2.0;
   bands.swapBelow = 0.35;
   bands.smoothBelow = 0.4;
+  bands.smoothMeanAbove = 2.0; // never: a mean-driven move would bend the lattice's right angles
   return bands;
 }
 

@@ -18,8 +18,13 @@ struct OptimizationBands
   double splitAbove = 1.4142135623730951;
   double collapseBelow = 0.7071067811865476;
   double maxCollapsedLength = 1.4142135623730951;
-  double swapBelow = 0.6;
-  double smoothBelow = 0.8;
+  /// Reconnection of tets below this quality. 0.7 rather than 0.6: mean quality +0.01 on
+  /// cube-linear for ~25% more swap time.
+  double swapBelow = 0.7;
+  /// Smoothing of the vertices of tets below this quality (1: every vertex whose ball changed).
+  double smoothBelow = 1.0;
+  /// Balls whose worst tet is at least this good are smoothed for mean quality (Smoothing.h).
+  double smoothMeanAbove = 0.5;
   /// Smoothing sweeps per cycle. One: with the work queues a second sweep only re-moved the
   /// first one's vertices by tiny steps (cube-linear h0=0.001: same mean quality, 20% less time).
   int smoothSweeps = 1;

@@ -6,7 +6,44 @@
 namespace metricalign
 {
 
-bool smoothVertex(AdaptContext& ctx, int v)
+namespace
+{
+/// Mean of the ideal apexes of v's ball: for each tet, the centroid of the face opposite v
+/// plus the height of the unit regular tet along that face's metric normal (metric of v).
+/// Each apex would make its tet regular and unit; their mean balances shape and size, which
+/// the unit-length target alone (edges only) does not see.
+Vec3 idealApexTarget(const MutableTetMesh& mesh, int v, const std::vector<int>& ballV)
+{
+  const Vec3& x = mesh.points[v];
+  const Mat3 inverseMetric = mesh.metrics[v].matrix().inverse();
+  const double unitTetHeight = std::sqrt(2.0 / 3.0);
+  Vec3 sum = Vec3::Zero();
+  for (int t : ballV)
+  {
+    Vec3 face[3];
+    int k = 0;
+    for (int u : mesh.tets[t])
+    {
+      if (u != v)
+      {
+        face[k++] = mesh.points[u];
+      }
+    }
+    Vec3 normal = (face[1] - face[0]).cross(face[2] - face[0]);
+    if (normal.dot(x - face[0]) < 0.0)
+    {
+      normal = -normal;
+    }
+    // Unit metric normal: the direction M^-1 n, scaled to metric length 1.
+    const Vec3 d = inverseMetric * normal;
+    const double metricLength = std::sqrt(std::max(1e-300, normal.dot(d)));
+    sum += (face[0] + face[1] + face[2]) / 3.0 + (unitTetHeight / metricLength) * d;
+  }
+  return sum / static_cast<double>(ballV.size());
+}
+} // namespace
+
+bool smoothVertex(AdaptContext& ctx, int v, double meanAbove)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const VertexKind kind = mesh.kind[v];
@@ -20,11 +57,18 @@ bool smoothVertex(AdaptContext& ctx, int v)
   {
     return false;
   }
-  double oldMin = 1e300;
+  double oldMin = 1e300, oldSum = 0.0;
   for (int t : ballV)
   {
-    oldMin = std::min(oldMin, ctx.tetQuality(t));
+    const double q = ctx.tetQuality(t);
+    oldMin = std::min(oldMin, q);
+    oldSum += q;
   }
+  // A ball whose worst tet is already good may trade that tet for the mean, down to the
+  // floor: min-only acceptance freezes vertices whose worst tet is fine but whose others
+  // are not (mean quality stalled near 0.86 on cube-linear).
+  const bool meanMode = oldMin >= meanAbove;
+  const double floor3 = meanMode ? meanAbove * meanAbove * meanAbove : 0.0;
   // A relative margin keeps a null move (p == x, e.g. a projection back onto the same
   // point) from passing on the rounding of the cube.
   const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
@@ -56,6 +100,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
     return false;
   }
   target /= count;
+  target = 0.5 * (target + idealApexTarget(mesh, v, ballV));
   int tag = -1;
   if (kind == VertexKind::Surface)
   {
@@ -89,15 +134,20 @@ bool smoothVertex(AdaptContext& ctx, int v)
     const Metric m = ctx.metricAt(p);
     const double sd = std::sqrt(std::max(0.0, m.determinant()));
     double newMin3 = 1e300; // Q^3: same order as Q without cube roots
+    double newSum = 0.0;
+    const double stop3 = meanMode ? floor3 : oldMin3;
     for (int t : ballV)
     {
-      newMin3 = std::min(newMin3, ctx.qualityCubed(mesh.tets[t], v, p, m, sd));
-      if (newMin3 <= oldMin3)
+      const double q3 = ctx.qualityCubed(mesh.tets[t], v, p, m, sd);
+      newMin3 = std::min(newMin3, q3);
+      if (newMin3 <= stop3)
       {
         break;
       }
+      newSum += meanMode ? std::cbrt(q3) : 0.0;
     }
-    if (newMin3 > oldMin3)
+    const bool better = newMin3 > oldMin3 || (meanMode && newMin3 > floor3 && newSum > oldSum * (1.0 + 1e-9));
+    if (better)
     {
       mesh.points[v] = p;
       mesh.setMetric(v, m);
@@ -113,7 +163,7 @@ bool smoothVertex(AdaptContext& ctx, int v)
   return false;
 }
 
-std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
+std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, double meanAbove)
 {
   MutableTetMesh& mesh = ctx.mesh;
   // Vertices of tets below the threshold, in id order; a vertex whose ball did not change
@@ -140,7 +190,7 @@ std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow)
     if (mark[v] && mesh.vertexTet[v] >= 0)
     {
       ctx.poll();
-      moved += smoothVertex(ctx, v) ? 1 : 0;
+      moved += smoothVertex(ctx, v, meanAbove) ? 1 : 0;
     }
   }
   return moved;

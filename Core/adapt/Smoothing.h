@@ -1,9 +1,12 @@
 /// \file Smoothing.h
 /// \brief Metric-space vertex smoothing: move a vertex towards the point from which its edges
-/// would have unit metric length, accept only if the worst quality of its ball improves.
+/// would have unit metric length and its tets be regular; accept if the worst quality of its
+/// ball improves (or, for a ball already above a floor, if its mean improves above the floor).
 ///
-/// Target: x* = (1/n) sum_j (x_j + (x - x_j) / l_j) over the neighbours j, l_j the metric length
-/// of edge (x, x_j) - each neighbour proposes the point at unit length along the current edge.
+/// Target: the mean of two points. (1) x_u = (1/n) sum_j (x_j + (x - x_j) / l_j) over the
+/// neighbours j, l_j the metric length of edge (x, x_j): each neighbour proposes the point at
+/// unit length along the current edge. (2) x_r = the mean over the ball's tets of the ideal
+/// apex over the face opposite x (the apex of the unit regular tet in the metric at x).
 /// Trials x + w (x* - x) for w = 1, 1/2, 1/4; surface vertices are projected back onto their
 /// input patch, ridge vertices onto the ridge; corners never move.
 #pragma once
@@ -13,10 +16,12 @@
 namespace metricalign
 {
 
-/// Tries to move vertex v; true if it moved.
-bool smoothVertex(AdaptContext& ctx, int v);
+/// Tries to move vertex v; true if it moved. A ball whose worst quality is >= meanAbove may
+/// move for a better mean quality as long as its worst stays above meanAbove (> 1: never).
+bool smoothVertex(AdaptContext& ctx, int v, double meanAbove);
 
-/// One sweep over all live vertices (in id order). Returns the number moved.
-std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow);
+/// One sweep over the vertices of tets below qualityBelow (in id order) whose ball changed
+/// since the previous sweep. Returns the number moved.
+std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, double meanAbove);
 
 } // namespace metricalign
