@@ -24,8 +24,8 @@ enum class InputPoints
 struct AdaptOptions
 {
   PointPlacement placement = PointPlacement::Orthogonal;
-  /// Auto keeps the input's points when >= 90% of its edges are in [1/sqrt2, sqrt2], its worst
-  /// quality is >= 0.1 and, for orthogonal placement, >= 40% of its edges are aligned.
+  /// Auto keeps the input's points when >= 90% of its edges are in [1/sqrt2, sqrt2] and its
+  /// worst quality is >= 0.1; for orthogonal placement >= 85% in band and >= 40% aligned.
   InputPoints inputPoints = InputPoints::Auto;
   /// Boundary edges whose faces' normals differ by more than this are ridges [0, 180] deg.
   double featureAngleDeg = 30.0;

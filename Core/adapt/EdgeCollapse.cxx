@@ -1,6 +1,9 @@
 #include "adapt/EdgeCollapse.h"
 
+#include "adapt/EdgeSplit.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace metricalign
 {
@@ -253,6 +256,54 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   }
   ++ctx.stats.collapsed;
   return true;
+}
+
+bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, double maxLength)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  if (mesh.kind[a] != VertexKind::Interior || mesh.kind[b] != VertexKind::Interior)
+  {
+    return false;
+  }
+  const Vec3 d = mesh.points[a] - mesh.points[b];
+  const double t = metricMidpointParameter(mesh.metrics[b].length(d), mesh.metrics[a].length(d));
+  const Vec3 p = mesh.points[b] + t * d;
+  const Metric m = ctx.metricAt(p);
+  const double sd = std::sqrt(std::max(0.0, m.determinant()));
+  const double minQuality3 = minQuality * minQuality * minQuality;
+  std::vector<int> ballB;
+  mesh.ball(b, ballB);
+  // b's own tets (those not in the shell of ab) must stay good with b at p.
+  for (int t2 : ballB)
+  {
+    if (mesh.localIndex(t2, a) < 0 && ctx.qualityCubed(mesh.tets[t2], b, p, m, sd) <= minQuality3)
+    {
+      return false;
+    }
+  }
+  const Vec3 oldPoint = mesh.points[b];
+  const Metric oldMetric = mesh.metrics[b];
+  auto invalidate = [&]() {
+    for (int t2 : ballB)
+    {
+      mesh.qualityCache[t2] = -1.0;
+    }
+  };
+  mesh.points[b] = p;
+  mesh.setMetric(b, m);
+  invalidate();
+  if (collapseEdge(ctx, a, b, minQuality, maxLength))
+  {
+    ballB.clear();
+    mesh.ball(b, ballB);
+    invalidate();
+    mesh.touchTets(ballB);
+    return true;
+  }
+  mesh.points[b] = oldPoint;
+  mesh.setMetric(b, oldMetric);
+  invalidate();
+  return false;
 }
 
 } // namespace metricalign

@@ -20,6 +20,11 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
 /// several b for one a walk it once (a refused collapse leaves the mesh untouched).
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA);
 
+/// Collapses the interior edge (a, b) onto its metric midpoint (b moves there, a disappears)
+/// when both ends are interior; the same geometric checks cover b's other tets. Tried where
+/// both end collapses fail: a short edge between two well-placed vertices merges halfway.
+bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
+
 /// True when a may move onto b along (a, b) by the boundary rules above (no geometry check).
 bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b);
 

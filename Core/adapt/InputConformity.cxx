@@ -53,7 +53,9 @@ InputConformity measureInputConformity(AdaptContext& ctx, bool withAlignment, co
       c.minQuality = std::min(c.minQuality, ctx.tetQuality(static_cast<int>(t)));
     }
   }
-  if (withAlignment && conformsEnough(c, false, thresholds))
+  ConformityThresholds bandAndQualityOnly = thresholds;
+  bandAndQualityOnly.edgesInBand = withAlignment ? thresholds.latticeEdgesInBand : thresholds.edgesInBand;
+  if (withAlignment && conformsEnough(c, false, bandAndQualityOnly))
   {
     c.aligned = alignedShare(ctx, edges);
   }
@@ -62,7 +64,8 @@ InputConformity measureInputConformity(AdaptContext& ctx, bool withAlignment, co
 
 bool conformsEnough(const InputConformity& c, bool needAlignment, const ConformityThresholds& thresholds)
 {
-  if (c.edgesInBand < thresholds.edgesInBand || c.minQuality < thresholds.minQuality)
+  const double band = needAlignment ? thresholds.latticeEdgesInBand : thresholds.edgesInBand;
+  if (c.edgesInBand < band || c.minQuality < thresholds.minQuality)
   {
     return false;
   }

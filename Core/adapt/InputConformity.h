@@ -27,6 +27,9 @@ struct ConformityThresholds
   double minQuality = 0.1;
   /// Orthogonal placement only: a mesh below this would keep its chance orientation.
   double aligned = 0.4;
+  /// Orthogonal placement's band threshold: its lattice optimisation only repairs what leaves
+  /// [0.4, 2.5], so its own output has 90-95% in band (cube-linear 94.6%).
+  double latticeEdgesInBand = 0.85;
 };
 
 /// Measures the input as built in ctx.mesh (vertex metrics set). The aligned share is measured
@@ -34,7 +37,8 @@ struct ConformityThresholds
 InputConformity measureInputConformity(AdaptContext& ctx, bool withAlignment,
   const ConformityThresholds& thresholds = ConformityThresholds{});
 
-/// Auto's decision: every measured figure at or above its threshold.
+/// Auto's decision: every measured figure at or above its threshold (needAlignment: the
+/// orthogonal placement's band threshold and the aligned share).
 bool conformsEnough(const InputConformity& c, bool needAlignment,
   const ConformityThresholds& thresholds = ConformityThresholds{});
 

@@ -147,7 +147,11 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
       continue;
     }
     const double floorQ = 0.15;
-    if (collapseEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
+    // Interior edges merge at their midpoint first: collapsing onto an end left 1.5% of the
+    // edges just short (0.63-0.70) on cube-linear, each end collapse making a too-long edge
+    // or a poor tet on the far side; halfway splits the stretch between both balls.
+    if (collapseEdgeAtMidpoint(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
+      collapseEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
       collapseEdge(ctx, e[1], e[0], floorQ, bands.maxCollapsedLength))
     {
       ++changes;

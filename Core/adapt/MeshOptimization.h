@@ -2,7 +2,8 @@
 /// \brief Optimisation cycle: split long edges, collapse short ones, swap, smooth.
 ///
 /// Bands are in metric length: edges above `splitAbove` are split at their metric midpoint
-/// (longest first), edges below `collapseBelow` collapsed (shortest first) when no new edge
+/// (longest first), edges below `collapseBelow` collapsed (shortest first; an interior edge at
+/// its metric midpoint if it can, else onto either end) when no new edge
 /// exceeds `maxCollapsedLength` and no new tet falls below the local quality floor; then
 /// reconnection sweeps on tets below `swapBelow` and smoothing of vertices of tets below
 /// `smoothBelow`. Returns the number of topological changes (0: converged).
@@ -18,9 +19,9 @@ struct OptimizationBands
   double splitAbove = 1.4142135623730951;
   double collapseBelow = 0.7071067811865476;
   double maxCollapsedLength = 1.4142135623730951;
-  /// Reconnection of tets below this quality. 0.7 rather than 0.6: mean quality +0.01 on
-  /// cube-linear for ~25% more swap time.
-  double swapBelow = 0.7;
+  /// Reconnection of tets below this quality. 0.8 rather than 0.6: mean quality +0.013 on
+  /// cube-linear h0=0.001 (0.890 -> 0.903) for ~40% more optimisation time.
+  double swapBelow = 0.8;
   /// Smoothing of the vertices of tets below this quality (1: every vertex whose ball changed).
   double smoothBelow = 1.0;
   /// Balls whose worst tet is at least this good are smoothed for mean quality (Smoothing.h).

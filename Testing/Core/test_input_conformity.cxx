@@ -109,7 +109,7 @@ TEST(InputConformity, OrthogonalAutoReplacesAConformingButUnalignedInput)
 
 TEST(InputConformity, OrthogonalAutoKeepsItsOwnLattice)
 {
-  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.15);
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
   const AdaptResult first = adapt(box.points, box.tets, metric, PointPlacement::Orthogonal, InputPoints::Auto);
   expectValidBox(first);

@@ -1,0 +1,126 @@
+// Tests of the edge collapses of the optimiser (EdgeCollapse.h).
+#include "test_adapt_meshes.h"
+
+#include "adapt/AdaptContext.h"
+#include "adapt/BoundaryModel.h"
+#include "adapt/EdgeCollapse.h"
+#include "metric/AnalyticMetric.h"
+
+#include <gtest/gtest.h>
+
+using namespace metricalign;
+
+namespace
+{
+/// A 4^3 box with its boundary model and a uniform metric, ready for local operations.
+struct BoxFixture
+{
+  testmesh::Mesh box = testmesh::box(4, 4, 4);
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AnalyticMetric metric{ AnalyticMetricKind::Uniform, 0.25, 0.25 };
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, metric, options, stats, progress };
+
+  BoxFixture()
+  {
+    EXPECT_TRUE(mesh.build(box.points, box.tets, nullptr));
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    {
+      mesh.setMetric(static_cast<int>(v), metric.at(mesh.points[v]));
+    }
+    boundary.build(mesh, 30.0, nullptr, nullptr);
+  }
+
+  /// An edge of the grid between two interior vertices.
+  std::array<int, 2> interiorEdge()
+  {
+    std::vector<std::array<int, 2>> edges;
+    mesh.edges(edges);
+    for (const auto& e : edges)
+    {
+      if (mesh.kind[e[0]] == VertexKind::Interior && mesh.kind[e[1]] == VertexKind::Interior)
+      {
+        return e;
+      }
+    }
+    ADD_FAILURE() << "no interior edge";
+    return { { -1, -1 } };
+  }
+
+  void expectValid()
+  {
+    std::vector<Vec3> points;
+    std::vector<std::array<int, 4>> tets;
+    std::vector<int> remap(mesh.points.size(), -1);
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    {
+      if (mesh.vertexTet[v] >= 0)
+      {
+        remap[v] = static_cast<int>(points.size());
+        points.push_back(mesh.points[v]);
+      }
+    }
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    {
+      if (mesh.alive(static_cast<int>(t)))
+      {
+        const auto& v = mesh.tets[t];
+        tets.push_back({ { remap[v[0]], remap[v[1]], remap[v[2]], remap[v[3]] } });
+      }
+    }
+    const testmesh::Validity validity = testmesh::checkValidity(points, tets);
+    EXPECT_EQ(validity.nonPositive, 0u);
+    EXPECT_EQ(validity.nonManifold, 0u);
+    EXPECT_NEAR(validity.volume, 1.0, 1e-12);
+  }
+};
+} // namespace
+
+TEST(EdgeCollapse, MidpointCollapseMergesBothEndsHalfway)
+{
+  BoxFixture f;
+  const auto [a, b] = f.interiorEdge();
+  const Vec3 midpoint = 0.5 * (f.mesh.points[a] + f.mesh.points[b]); // uniform metric
+  const std::size_t tetsBefore = f.mesh.liveTetCount();
+  ASSERT_TRUE(collapseEdgeAtMidpoint(f.ctx, a, b, 0.0, 1e300));
+  EXPECT_LT(f.mesh.vertexTet[a], 0) << "a is removed";
+  EXPECT_GE(f.mesh.vertexTet[b], 0);
+  EXPECT_LT((f.mesh.points[b] - midpoint).norm(), 1e-12);
+  EXPECT_LT(f.mesh.liveTetCount(), tetsBefore);
+  f.expectValid();
+}
+
+TEST(EdgeCollapse, RefusedMidpointCollapseLeavesTheMeshUntouched)
+{
+  BoxFixture f;
+  const auto [a, b] = f.interiorEdge();
+  const Vec3 pa = f.mesh.points[a], pb = f.mesh.points[b];
+  const Metric mb = f.mesh.metrics[b];
+  const std::size_t tetsBefore = f.mesh.liveTetCount();
+  // No tet of the merged ball can be nearly regular on a Kuhn-split grid.
+  EXPECT_FALSE(collapseEdgeAtMidpoint(f.ctx, a, b, 0.99, 1e300));
+  EXPECT_EQ(f.mesh.points[a], pa);
+  EXPECT_EQ(f.mesh.points[b], pb);
+  EXPECT_EQ(f.mesh.metrics[b].m, mb.m);
+  EXPECT_EQ(f.mesh.liveTetCount(), tetsBefore);
+  f.expectValid();
+}
+
+TEST(EdgeCollapse, MidpointCollapseLeavesBoundaryEdgesToTheEndCollapses)
+{
+  BoxFixture f;
+  std::vector<std::array<int, 2>> edges;
+  f.mesh.edges(edges);
+  for (const auto& e : edges)
+  {
+    if (f.mesh.kind[e[0]] != VertexKind::Interior || f.mesh.kind[e[1]] != VertexKind::Interior)
+    {
+      EXPECT_FALSE(collapseEdgeAtMidpoint(f.ctx, e[0], e[1], 0.0, 1e300));
+      break;
+    }
+  }
+  f.expectValid();
+}
