@@ -123,17 +123,28 @@ void summarise(AdaptContext& ctx)
   st.targetsNotMet.clear();
   std::ostringstream o;
   o.precision(4);
-  if (st.edgesInBand < 0.995)
+  // A lattice is held to the orthogonal placement's own targets (every edge in [0.4, 2.5],
+  // quality >= 0.2): it trades the band for right angles by design.
+  const bool lattice = meshIsLattice(st, ctx.options);
+  const double minQualityTarget = lattice ? 0.2 : 0.45;
+  if (!lattice && st.edgesInBand < 0.995)
   {
     o.str("");
     o << "edges in [1/sqrt2, sqrt2]: " << 100.0 * st.edgesInBand << "% < 99.5%; shortest " << lmin << " at "
       << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
-  if (st.minQuality < 0.45)
+  if (lattice && (lmin < 0.4 || lmax > 2.5))
   {
     o.str("");
-    o << "minimum quality " << st.minQuality << " < 0.45 at " << where(worstQ);
+    o << "edges outside [0.4, 2.5]: shortest " << lmin << " at " << where(worstShort) << ", longest " << lmax
+      << " at " << where(worstLong);
+    st.targetsNotMet.push_back(o.str());
+  }
+  if (st.minQuality < minQualityTarget)
+  {
+    o.str("");
+    o << "minimum quality " << st.minQuality << " < " << minQualityTarget << " at " << where(worstQ);
     st.targetsNotMet.push_back(o.str());
   }
 }

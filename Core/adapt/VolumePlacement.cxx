@@ -45,13 +45,18 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
   return n;
 }
 
-OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options)
+bool meshIsLattice(const AdaptStats& stats, const AdaptOptions& options)
 {
   // A kept input is treated as a lattice when orthogonal placement was asked for and the
   // input was aligned enough to be kept under Auto's rule (the previous orthogonal pass).
   const bool keptLattice = stats.inputPointsKept && options.placement == PointPlacement::Orthogonal &&
     stats.inputAligned >= ConformityThresholds{}.aligned;
-  return stats.placementUsed == "orthogonal" || keptLattice ? latticeOptimizationBands() : OptimizationBands{};
+  return stats.placementUsed == "orthogonal" || keptLattice;
+}
+
+OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options)
+{
+  return meshIsLattice(stats, options) ? latticeOptimizationBands() : OptimizationBands{};
 }
 
 } // namespace metricalign

@@ -14,6 +14,10 @@ namespace metricalign
 /// grow (fewer than one point per 20 predicted tets) is completed by the standard front.
 std::size_t placeVolumePoints(AdaptContext& ctx);
 
+/// True when the volume is an orthogonal lattice: placed by it, or a kept input that Auto's
+/// rule judged aligned under orthogonal placement.
+bool meshIsLattice(const AdaptStats& stats, const AdaptOptions& options);
+
 /// The optimisation bands that suit the placement used (the lattice keeps wider bands; so
 /// does a kept input that Auto's rule judged aligned, under orthogonal placement).
 OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options);

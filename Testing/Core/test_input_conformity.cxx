@@ -119,3 +119,26 @@ TEST(InputConformity, OrthogonalAutoKeepsItsOwnLattice)
   EXPECT_GE(second.stats.inputAligned, 0.4);
   EXPECT_TRUE(second.stats.inputPointsKept);
 }
+
+TEST(InputConformity, TargetsNotMetFollowThePlacement)
+{
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.2);
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  auto mentions = [](const AdaptResult& r, const std::string& what) {
+    for (const std::string& m : r.stats.targetsNotMet)
+      if (m.find(what) != std::string::npos)
+        return true;
+    return false;
+  };
+  const AdaptResult standard = adapt(box.points, box.tets, metric, PointPlacement::Standard, InputPoints::Auto);
+  ASSERT_TRUE(standard.ok);
+  ASSERT_LT(standard.stats.edgesInBand, 0.995) << "a small box cannot reach the band target";
+  EXPECT_TRUE(mentions(standard, "99.5%"));
+  const AdaptResult lattice = adapt(box.points, box.tets, metric, PointPlacement::Orthogonal, InputPoints::Auto);
+  ASSERT_TRUE(lattice.ok);
+  ASSERT_EQ(lattice.stats.placementUsed, "orthogonal");
+  EXPECT_FALSE(mentions(lattice, "99.5%")) << "a lattice is held to [0.4, 2.5], not the band";
+  EXPECT_FALSE(mentions(lattice, "< 0.45"));
+  const bool outside = lattice.stats.minEdgeLength < 0.4 || lattice.stats.maxEdgeLength > 2.5;
+  EXPECT_EQ(mentions(lattice, "[0.4, 2.5]"), outside);
+}
