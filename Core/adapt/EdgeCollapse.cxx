@@ -59,6 +59,26 @@ bool keepsBoundaryVolume(const MutableTetMesh& mesh, const std::vector<int>& bal
   }
   return std::abs(after - before) <= kMaxBoundaryVolumeChange * std::abs(before);
 }
+/// Tag of a boundary face containing edge (a, b), from b's ball; -1 when there is none.
+int boundaryTagOfEdge(const MutableTetMesh& mesh, const std::vector<int>& ballB, int a, int b)
+{
+  for (int t : ballB)
+  {
+    if (mesh.localIndex(t, a) < 0)
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const int opposite = mesh.tets[t][i];
+      if (opposite != a && opposite != b && mesh.faceTag[t][i] >= 0)
+      {
+        return mesh.faceTag[t][i];
+      }
+    }
+  }
+  return -1;
+}
 } // namespace
 
 bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b)
@@ -261,25 +281,56 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
 bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, double maxLength)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  if (mesh.kind[a] != VertexKind::Interior || mesh.kind[b] != VertexKind::Interior)
+  const bool interior = mesh.kind[a] == VertexKind::Interior && mesh.kind[b] == VertexKind::Interior;
+  const bool surface = mesh.kind[a] == VertexKind::Surface && mesh.kind[b] == VertexKind::Surface &&
+    !ctx.options.keepInputBoundary && !ctx.boundary.isRidgeEdge(a, b);
+  if (!interior && !surface)
   {
     return false;
   }
+  std::vector<int> ballB;
+  mesh.ball(b, ballB);
   const Vec3 d = mesh.points[a] - mesh.points[b];
   const double t = metricMidpointParameter(mesh.metrics[b].length(d), mesh.metrics[a].length(d));
-  const Vec3 p = mesh.points[b] + t * d;
+  Vec3 p = mesh.points[b] + t * d;
+  if (surface)
+  {
+    const int tag = boundaryTagOfEdge(mesh, ballB, a, b);
+    if (tag < 0)
+    {
+      return false; // both ends on the boundary, the edge through the volume
+    }
+    p = ctx.boundary.projectToSurface(p, tag);
+  }
   const Metric m = ctx.metricAt(p);
   const double sd = std::sqrt(std::max(0.0, m.determinant()));
   const double minQuality3 = minQuality * minQuality * minQuality;
-  std::vector<int> ballB;
-  mesh.ball(b, ballB);
-  // b's own tets (those not in the shell of ab) must stay good with b at p.
+  // b's own tets (those not in the shell of ab) must stay good with b at p. On a curved patch
+  // the whole ball must keep its volume (the projection moves b off the chord); a move within
+  // a flat patch keeps it exactly.
+  double before = 0.0, after = 0.0;
   for (int t2 : ballB)
   {
-    if (mesh.localIndex(t2, a) < 0 && ctx.qualityCubed(mesh.tets[t2], b, p, m, sd) <= minQuality3)
+    const bool inShell = mesh.localIndex(t2, a) >= 0;
+    if (!inShell && ctx.qualityCubed(mesh.tets[t2], b, p, m, sd) <= minQuality3)
     {
       return false;
     }
+    if (surface)
+    {
+      std::array<Vec3, 4> x;
+      for (int i = 0; i < 4; ++i)
+      {
+        x[i] = mesh.tets[t2][i] == b ? p : mesh.points[mesh.tets[t2][i]];
+      }
+      const auto& v = mesh.tets[t2];
+      before += tetVolume(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]);
+      after += tetVolume(x[0], x[1], x[2], x[3]);
+    }
+  }
+  if (surface && std::abs(after - before) > kMaxBoundaryVolumeChange * std::abs(before))
+  {
+    return false;
   }
   const Vec3 oldPoint = mesh.points[b];
   const Metric oldMetric = mesh.metrics[b];

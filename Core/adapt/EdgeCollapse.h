@@ -20,9 +20,11 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
 /// several b for one a walk it once (a refused collapse leaves the mesh untouched).
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA);
 
-/// Collapses the interior edge (a, b) onto its metric midpoint (b moves there, a disappears)
-/// when both ends are interior; the same geometric checks cover b's other tets. Tried where
-/// both end collapses fail: a short edge between two well-placed vertices merges halfway.
+/// Collapses edge (a, b) onto its metric midpoint (b moves there, a disappears) when both
+/// ends are interior, or both on one surface patch with (a, b) a boundary edge of it (the
+/// midpoint then projected onto the patch, b's tets keeping their volume to 1%); the same
+/// geometric checks cover b's other tets. A short edge between two well-placed vertices
+/// merges halfway where each end collapse would distort the far side.
 bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
 
 /// True when a may move onto b along (a, b) by the boundary rules above (no geometry check).

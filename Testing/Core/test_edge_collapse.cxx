@@ -109,18 +109,59 @@ TEST(EdgeCollapse, RefusedMidpointCollapseLeavesTheMeshUntouched)
   f.expectValid();
 }
 
-TEST(EdgeCollapse, MidpointCollapseLeavesBoundaryEdgesToTheEndCollapses)
+namespace
 {
-  BoxFixture f;
+/// A boundary edge of the box between two Surface vertices of the same face (x = 0).
+std::array<int, 2> faceEdge(BoxFixture& f)
+{
   std::vector<std::array<int, 2>> edges;
   f.mesh.edges(edges);
   for (const auto& e : edges)
   {
-    if (f.mesh.kind[e[0]] != VertexKind::Interior || f.mesh.kind[e[1]] != VertexKind::Interior)
+    if (f.mesh.kind[e[0]] == VertexKind::Surface && f.mesh.kind[e[1]] == VertexKind::Surface &&
+      f.mesh.points[e[0]][0] == 0.0 && f.mesh.points[e[1]][0] == 0.0)
     {
-      EXPECT_FALSE(collapseEdgeAtMidpoint(f.ctx, e[0], e[1], 0.0, 1e300));
-      break;
+      return e;
     }
   }
+  ADD_FAILURE() << "no edge on the face x = 0";
+  return { { -1, -1 } };
+}
+} // namespace
+
+TEST(EdgeCollapse, MidpointCollapseOfASurfaceEdgeStaysOnItsFace)
+{
+  BoxFixture f;
+  const auto [a, b] = faceEdge(f);
+  const Vec3 midpoint = 0.5 * (f.mesh.points[a] + f.mesh.points[b]);
+  ASSERT_TRUE(collapseEdgeAtMidpoint(f.ctx, a, b, 0.0, 1e300));
+  EXPECT_LT(f.mesh.vertexTet[a], 0);
+  EXPECT_EQ(f.mesh.points[b][0], 0.0) << "b stays on the face";
+  EXPECT_LT((f.mesh.points[b] - midpoint).norm(), 1e-12);
+  f.expectValid();
+}
+
+TEST(EdgeCollapse, MidpointCollapseRespectsAFrozenBoundaryAndRidges)
+{
+  BoxFixture f;
+  f.options.keepInputBoundary = true;
+  const auto [a, b] = faceEdge(f);
+  EXPECT_FALSE(collapseEdgeAtMidpoint(f.ctx, a, b, 0.0, 1e300));
+  f.options.keepInputBoundary = false;
+  // Ridge and corner vertices never move halfway, nor does an edge from the surface inwards.
+  std::vector<std::array<int, 2>> edges;
+  f.mesh.edges(edges);
+  std::size_t tried = 0;
+  for (const auto& e : edges)
+  {
+    const VertexKind k0 = f.mesh.kind[e[0]], k1 = f.mesh.kind[e[1]];
+    const bool mixed = k0 != k1 || k0 == VertexKind::Ridge || k0 == VertexKind::Corner;
+    if (mixed)
+    {
+      EXPECT_FALSE(collapseEdgeAtMidpoint(f.ctx, e[0], e[1], 0.0, 1e300));
+      ++tried;
+    }
+  }
+  EXPECT_GT(tried, 10u);
   f.expectValid();
 }
