@@ -84,13 +84,30 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     return InsertStatus::Outside;
   }
   const Metric m = ctx.metricAt(p);
-  // Cheap rejection on the containing tet first.
+  // Cheap rejection on the containing tet and the far vertices of its neighbours first: most
+  // too-close candidates are caught here, before their cavity is built.
   for (int i = 0; i < 4; ++i)
   {
     const int w = mesh.tets[t0][i];
     if (!ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
     {
       return InsertStatus::TooClose;
+    }
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    const int n = mesh.neighbours[t0][i];
+    if (n < 0)
+    {
+      continue;
+    }
+    for (int j = 0; j < 4; ++j)
+    {
+      const int w = mesh.tets[n][j];
+      if (mesh.neighbours[n][j] == t0 && !ctx.transient(w) && ctx.distance(p, m, w) < minDistance)
+      {
+        return InsertStatus::TooClose;
+      }
     }
   }
   const Mat3 M = m.matrix();
