@@ -303,13 +303,16 @@ void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, TryCan
 }
 
 /// Re-seeds where the lattice did not reach (a flood can die against the boundary or be cut
-/// off by a narrow passage): the centroid of a tet with an edge longer than 4, if it is clear
-/// of every point by two metric units, is inserted (weight `heavy`) and handed to
-/// `startFlood`. Smaller gaps are left to the optimisation's splits: a second lattice there
-/// would collide with the first. Tets are scanned in index order (deterministic). Returns the
-/// number of seeds inserted.
-template <class StartFlood>
-std::size_t reseedUnreached(AdaptContext& ctx, double heavy, StartFlood startFlood)
+/// off by a narrow passage): the centroid of a tet with an edge longer than 4 and no vertex on
+/// the lattice (`onLattice(v)`), if it is clear of every point by two metric units, is
+/// inserted (weight `heavy`) and handed to `startFlood`. A long tet with a lattice vertex is a
+/// gap the lattice reached but could not fill (the coarse input's removal leaves such tets
+/// when the input is as fine as the lattice): a second lattice there would collide with the
+/// first (a 20^3 input at h = 0.05 made 2x the points, 54% of edges in band), so it is left
+/// to the optimisation's splits like smaller gaps. Tets are scanned in index order
+/// (deterministic). Returns the number of seeds inserted.
+template <class OnLattice, class StartFlood>
+std::size_t reseedUnreached(AdaptContext& ctx, double heavy, OnLattice onLattice, StartFlood startFlood)
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t inserted = 0;
@@ -333,7 +336,7 @@ std::size_t reseedUnreached(AdaptContext& ctx, double heavy, StartFlood startFlo
           longest = std::max(longest, ctx.edgeLength(v[i], v[j]));
         }
       }
-      if (longest <= 4.0)
+      if (longest <= 4.0 || std::any_of(v.begin(), v.end(), onLattice))
       {
         continue;
       }
@@ -406,7 +409,8 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
     });
   };
   flood();
-  inserted += reseedUnreached(ctx, heavy, [&](int pv) {
+  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
+  inserted += reseedUnreached(ctx, heavy, onLattice, [&](int pv) {
     parity.resize(mesh.points.size(), -1);
     parity[pv] = 0;
     front.push_back(pv);
@@ -663,7 +667,8 @@ std::size_t placeLattice(AdaptContext& ctx)
     });
   };
   front.clear();
-  inserted += reseedUnreached(ctx, heavy, [&](int pv) {
+  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
+  inserted += reseedUnreached(ctx, heavy, onLattice, [&](int pv) {
     parity.resize(mesh.points.size(), -1);
     parity[pv] = 0;
     front.push_back(pv);
