@@ -167,7 +167,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
   {
     for (int k = 0; k < bands.smoothSweeps; ++k)
     {
-      smoothingSweep(ctx, bands.smoothBelow, bands.smoothMeanAbove);
+      smoothingSweep(ctx, bands.smoothBelow, { bands.smoothMeanAbove, bands.smoothShortestEdge, bands.smoothLongestEdge });
     }
     lap.to(ctx.stats.smoothSeconds);
     reconnectionSweep(ctx, bands.swapBelow, 1e-3);

@@ -43,7 +43,7 @@ Vec3 idealApexTarget(const MutableTetMesh& mesh, int v, const std::vector<int>& 
 }
 } // namespace
 
-bool smoothVertex(AdaptContext& ctx, int v, double meanAbove)
+bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const VertexKind kind = mesh.kind[v];
@@ -67,13 +67,30 @@ bool smoothVertex(AdaptContext& ctx, int v, double meanAbove)
   // A ball whose worst tet is already good may trade that tet for the mean, down to the
   // floor: min-only acceptance freezes vertices whose worst tet is fine but whose others
   // are not (mean quality stalled near 0.86 on cube-linear).
-  const bool meanMode = oldMin >= meanAbove;
-  const double floor3 = meanMode ? meanAbove * meanAbove * meanAbove : 0.0;
+  const bool meanMode = oldMin >= rules.meanAbove;
+  const double floor3 = meanMode ? rules.meanAbove * rules.meanAbove * rules.meanAbove : 0.0;
   // A relative margin keeps a null move (p == x, e.g. a projection back onto the same
   // point) from passing on the rounding of the cube.
   const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
   mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
+  // A move may not take an edge out of [shortEdge, longEdge] (or further out).
+  auto keepsLengths = [&](const Vec3& p, const Metric& m) {
+    if (rules.shortEdge <= 0.0 && rules.longEdge >= 1e300)
+    {
+      return true;
+    }
+    for (int j : nbrs)
+    {
+      const double before = ctx.edgeLength(v, j);
+      const double after = edgeLength(m, mesh.metrics[j], mesh.points[j] - p);
+      if (after < std::min(rules.shortEdge, before) || after > std::max(rules.longEdge, before))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   Vec3 target = Vec3::Zero();
   int count = 0;
   std::vector<int> ridgeNbrs;
@@ -147,7 +164,7 @@ bool smoothVertex(AdaptContext& ctx, int v, double meanAbove)
       newSum += meanMode ? std::cbrt(q3) : 0.0;
     }
     const bool better = newMin3 > oldMin3 || (meanMode && newMin3 > floor3 && newSum > oldSum * (1.0 + 1e-9));
-    if (better)
+    if (better && keepsLengths(p, m))
     {
       mesh.points[v] = p;
       mesh.setMetric(v, m);
@@ -163,7 +180,7 @@ bool smoothVertex(AdaptContext& ctx, int v, double meanAbove)
   return false;
 }
 
-std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, double meanAbove)
+std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, const SmoothingRules& rules)
 {
   MutableTetMesh& mesh = ctx.mesh;
   // Vertices of tets below the threshold, in id order; a vertex whose ball did not change
@@ -190,7 +207,7 @@ std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, double meanAb
     if (mark[v] && mesh.vertexTet[v] >= 0)
     {
       ctx.poll();
-      moved += smoothVertex(ctx, v, meanAbove) ? 1 : 0;
+      moved += smoothVertex(ctx, v, rules) ? 1 : 0;
     }
   }
   return moved;

@@ -16,12 +16,22 @@
 namespace metricalign
 {
 
-/// Tries to move vertex v; true if it moved. A ball whose worst quality is >= meanAbove may
-/// move for a better mean quality as long as its worst stays above meanAbove (> 1: never).
-bool smoothVertex(AdaptContext& ctx, int v, double meanAbove);
+struct SmoothingRules
+{
+  /// A ball whose worst quality is >= meanAbove may move for a better mean quality as long as
+  /// its worst stays above meanAbove (> 1: never).
+  double meanAbove = 2.0;
+  /// No move makes an edge shorter than min(shortEdge, its length) or longer than
+  /// max(longEdge, its length) (metric lengths; 0 and 1e300: no limit).
+  double shortEdge = 0.0;
+  double longEdge = 1e300;
+};
+
+/// Tries to move vertex v by the rules; true if it moved.
+bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules);
 
 /// One sweep over the vertices of tets below qualityBelow (in id order) whose ball changed
 /// since the previous sweep. Returns the number moved.
-std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, double meanAbove);
+std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, const SmoothingRules& rules);
 
 } // namespace metricalign

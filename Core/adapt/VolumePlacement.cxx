@@ -56,7 +56,17 @@ bool meshIsLattice(const AdaptStats& stats, const AdaptOptions& options)
 
 OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options)
 {
-  return meshIsLattice(stats, options) ? latticeOptimizationBands() : OptimizationBands{};
+  OptimizationBands bands = meshIsLattice(stats, options) ? latticeOptimizationBands() : OptimizationBands{};
+  if (stats.inputPointsKept)
+  {
+    // A conforming input is adapted in place: smoothing may not push its edges out of the
+    // collapse / split bands (after a re-placement it must, to repair). Polar-1 h0=0.001
+    // standard, kept third pass: 92.1% -> 94.9% in band; cube-linear orthogonal: no edge
+    // below 0.4 any more.
+    bands.smoothShortestEdge = bands.collapseBelow;
+    bands.smoothLongestEdge = bands.splitAbove;
+  }
+  return bands;
 }
 
 } // namespace metricalign

@@ -1,9 +1,11 @@
-// Tests of the edge collapses of the optimiser (EdgeCollapse.h).
+// Tests of the optimiser's local operations: edge collapses (EdgeCollapse.h), smoothing rules
+// (Smoothing.h).
 #include "test_adapt_meshes.h"
 
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
 #include "adapt/EdgeCollapse.h"
+#include "adapt/Smoothing.h"
 #include "metric/AnalyticMetric.h"
 
 #include <gtest/gtest.h>
@@ -164,4 +166,36 @@ TEST(EdgeCollapse, MidpointCollapseRespectsAFrozenBoundaryAndRidges)
   }
   EXPECT_GT(tried, 10u);
   f.expectValid();
+}
+
+TEST(Smoothing, LengthLimitsRefuseEveryMoveThatShortensOrLengthensAnEdge)
+{
+  // Displace an interior vertex so that smoothing wants to move it back.
+  BoxFixture free, limited;
+  int v = -1;
+  for (std::size_t w = 0; w < free.mesh.points.size() && v < 0; ++w)
+  {
+    if (free.mesh.kind[w] == VertexKind::Interior)
+    {
+      v = static_cast<int>(w);
+    }
+  }
+  ASSERT_GE(v, 0);
+  for (BoxFixture* f : { &free, &limited })
+  {
+    f->mesh.points[v] += Vec3(0.05, 0.03, 0.02);
+    f->mesh.setMetric(v, f->metric.at(f->mesh.points[v]));
+    for (auto& q : f->mesh.qualityCache)
+    {
+      q = -1.0;
+    }
+  }
+  const Vec3 displaced = free.mesh.points[v];
+  EXPECT_TRUE(smoothVertex(free.ctx, v, SmoothingRules{})) << "an unlimited smoothing moves it";
+  // shortEdge above and longEdge below every length: no edge may get shorter or longer.
+  SmoothingRules frozen;
+  frozen.shortEdge = 10.0;
+  frozen.longEdge = 0.0;
+  EXPECT_FALSE(smoothVertex(limited.ctx, v, frozen));
+  EXPECT_EQ(limited.mesh.points[v], displaced);
 }
