@@ -189,7 +189,47 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
 
 namespace
 {
-bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
+/// True when every edge of `added` that no tet of `removed` had is within the limits.
+bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed, const std::vector<NewTet>& added,
+  const EdgeLengthLimits& limits)
+{
+  if (!limits.active())
+  {
+    return true;
+  }
+  const MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::uint64_t> old;
+  for (int t : removed)
+  {
+    const auto& v = mesh.tets[t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        old.push_back(edgeKey(v[i], v[j]));
+      }
+    }
+  }
+  std::sort(old.begin(), old.end());
+  for (const NewTet& nt : added)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        if (!std::binary_search(old.begin(), old.end(), edgeKey(nt.v[i], nt.v[j])) &&
+          !limits.allows(ctx.edgeLength(nt.v[i], nt.v[j])))
+        {
+          return false;
+        }
+      }
+    }
+  }
+  return true;
+}
+
+bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{})
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::vector<int> ring;
@@ -203,7 +243,8 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
   std::vector<NewTet> added;
-  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added))
+  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
+    !newEdgesAllowed(ctx, shell, added, limits))
   {
     return false;
   }
@@ -223,7 +264,7 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
   return swapEdgeShell(ctx, a, b, minGain, shell);
 }
 
-bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
+bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthLimits& limits)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const int n = mesh.neighbours[t][i];
@@ -272,6 +313,10 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
     }
     added.push_back(nt);
   }
+  if (limits.active() && !limits.allows(ctx.edgeLength(d, e)))
+  {
+    return false;
+  }
   // The new edge (d, e) must not exist already (else the swap would duplicate it).
   std::vector<int> tmp;
   mesh.shell(d, e, tmp);
@@ -289,7 +334,8 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain)
 
 namespace
 {
-bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell)
+bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{})
 {
   MutableTetMesh& mesh = ctx.mesh;
   if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) || ctx.boundary.isNonManifoldEdge(a, b))
@@ -411,7 +457,8 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
   std::vector<NewTet> added;
-  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added))
+  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
+    !newEdgesAllowed(ctx, shell, added, limits))
   {
     return false;
   }
@@ -433,7 +480,7 @@ bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int start
   return swapBoundaryEdgeShell(ctx, a, b, minGain, shell);
 }
 
-std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain)
+std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain, const EdgeLengthLimits& limits)
 {
   MutableTetMesh& mesh = ctx.mesh;
   // A tet none of whose vertices changed since the previous sweep has the same shells and
@@ -508,8 +555,8 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
           continue; // same shell, same qualities as in the previous sweep: would fail again
         }
         const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
-        done = swapEdgeShell(ctx, va, vb, minGain, shell) ||
-          (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdgeShell(ctx, va, vb, minGain, shell));
+        done = swapEdgeShell(ctx, va, vb, minGain, shell, limits) ||
+          (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdgeShell(ctx, va, vb, minGain, shell, limits));
       }
     }
     for (int i = 0; i < 4 && !done; ++i)
@@ -518,7 +565,7 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
       if (mesh.alive(t) && mesh.tets[t] == v && n >= 0 &&
         (mesh.tetChangedSince(t, since) || mesh.tetChangedSince(n, since)))
       {
-        done = swapFace(ctx, t, i, minGain);
+        done = swapFace(ctx, t, i, minGain, limits);
       }
     }
     count += done ? 1 : 0;

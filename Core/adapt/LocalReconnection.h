@@ -13,6 +13,7 @@
 #pragma once
 
 #include "adapt/AdaptContext.h"
+#include "adapt/EdgeLengthLimits.h"
 
 namespace metricalign
 {
@@ -25,11 +26,13 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1
 /// the open shell is re-triangulated by the same dynamic programme. True if done.
 bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 
-/// Tries the 2-3 swap of face i of tet t; true if done.
-bool swapFace(AdaptContext& ctx, int t, int i, double minGain);
+/// Tries the 2-3 swap of face i of tet t; true if done. The new edge must be within `limits`.
+bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthLimits& limits = EdgeLengthLimits{});
 
 /// One sweep over tets with quality below `threshold`: edge swaps on their edges, then face
-/// swaps on their faces. Returns the number of swaps done.
-std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain);
+/// swaps on their faces, each refused if it makes an edge outside `limits`. Returns the
+/// number of swaps done.
+std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{});
 
 } // namespace metricalign

@@ -160,17 +160,17 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
   lap.to(ctx.stats.collapseSeconds);
   for (int k = 0; k < 2; ++k)
   {
-    changes += reconnectionSweep(ctx, bands.swapBelow, 1e-3);
+    changes += reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
   }
   lap.to(ctx.stats.swapSeconds);
   if (ctx.options.smooth)
   {
     for (int k = 0; k < bands.smoothSweeps; ++k)
     {
-      smoothingSweep(ctx, bands.smoothBelow, { bands.smoothMeanAbove, bands.smoothShortestEdge, bands.smoothLongestEdge });
+      smoothingSweep(ctx, bands.smoothBelow, { bands.smoothMeanAbove, bands.keepLengths });
     }
     lap.to(ctx.stats.smoothSeconds);
-    reconnectionSweep(ctx, bands.swapBelow, 1e-3);
+    reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
     lap.to(ctx.stats.swapSeconds);
   }
   return changes;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "adapt/AdaptContext.h"
+#include "adapt/EdgeLengthLimits.h"
 
 namespace metricalign
 {
@@ -26,11 +27,10 @@ struct OptimizationBands
   double smoothBelow = 1.0;
   /// Balls whose worst tet is at least this good are smoothed for mean quality (Smoothing.h).
   double smoothMeanAbove = 0.5;
-  /// Smoothing never makes an edge shorter / longer than these (or than it was). No limit
-  /// by default: after a re-placement the limits blocked repairs (polar-1 min Q 0.21 ->
-  /// 0.006); optimizationBandsFor() sets them for inputs adapted in place.
-  double smoothShortestEdge = 0.0;
-  double smoothLongestEdge = 1e300;
+  /// Smoothing and swaps keep edges within these. No limit by default: after a re-placement
+  /// limits blocked repairs (polar-1 min Q 0.21 -> 0.006); optimizationBandsFor() sets them
+  /// for inputs adapted in place.
+  EdgeLengthLimits keepLengths;
   /// Smoothing sweeps per cycle. One: with the work queues a second sweep only re-moved the
   /// first one's vertices by tiny steps (cube-linear h0=0.001: same mean quality, 20% less time).
   int smoothSweeps = 1;

@@ -74,17 +74,15 @@ bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
   const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
   mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
-  // A move may not take an edge out of [shortEdge, longEdge] (or further out).
   auto keepsLengths = [&](const Vec3& p, const Metric& m) {
-    if (rules.shortEdge <= 0.0 && rules.longEdge >= 1e300)
+    if (!rules.lengths.active())
     {
       return true;
     }
     for (int j : nbrs)
     {
-      const double before = ctx.edgeLength(v, j);
       const double after = edgeLength(m, mesh.metrics[j], mesh.points[j] - p);
-      if (after < std::min(rules.shortEdge, before) || after > std::max(rules.longEdge, before))
+      if (!rules.lengths.allowsChange(ctx.edgeLength(v, j), after))
       {
         return false;
       }

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "adapt/AdaptContext.h"
+#include "adapt/EdgeLengthLimits.h"
 
 namespace metricalign
 {
@@ -21,10 +22,8 @@ struct SmoothingRules
   /// A ball whose worst quality is >= meanAbove may move for a better mean quality as long as
   /// its worst stays above meanAbove (> 1: never).
   double meanAbove = 2.0;
-  /// No move makes an edge shorter than min(shortEdge, its length) or longer than
-  /// max(longEdge, its length) (metric lengths; 0 and 1e300: no limit).
-  double shortEdge = 0.0;
-  double longEdge = 1e300;
+  /// No move takes an edge of the vertex out of these (or further out than it was).
+  EdgeLengthLimits lengths;
 };
 
 /// Tries to move vertex v by the rules; true if it moved.

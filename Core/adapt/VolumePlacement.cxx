@@ -63,8 +63,7 @@ OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptio
     // collapse / split bands (after a re-placement it must, to repair). Polar-1 h0=0.001
     // standard, kept third pass: 92.1% -> 94.9% in band; cube-linear orthogonal: no edge
     // below 0.4 any more.
-    bands.smoothShortestEdge = bands.collapseBelow;
-    bands.smoothLongestEdge = bands.splitAbove;
+    bands.keepLengths = { bands.collapseBelow, bands.splitAbove };
   }
   return bands;
 }

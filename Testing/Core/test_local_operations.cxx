@@ -5,6 +5,7 @@
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
 #include "adapt/EdgeCollapse.h"
+#include "adapt/LocalReconnection.h"
 #include "adapt/Smoothing.h"
 #include "metric/AnalyticMetric.h"
 
@@ -194,8 +195,40 @@ TEST(Smoothing, LengthLimitsRefuseEveryMoveThatShortensOrLengthensAnEdge)
   EXPECT_TRUE(smoothVertex(free.ctx, v, SmoothingRules{})) << "an unlimited smoothing moves it";
   // shortEdge above and longEdge below every length: no edge may get shorter or longer.
   SmoothingRules frozen;
-  frozen.shortEdge = 10.0;
-  frozen.longEdge = 0.0;
+  frozen.lengths = { 10.0, 0.0 };
   EXPECT_FALSE(smoothVertex(limited.ctx, v, frozen));
   EXPECT_EQ(limited.mesh.points[v], displaced);
+}
+
+TEST(LocalReconnection, LengthLimitsRefuseSwapsThatMakeAnEdgeOutsideThem)
+{
+  // Interior vertices pushed off the grid (deterministic pattern): poor tets that swaps mend.
+  auto distort = [](BoxFixture& f) {
+    for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+    {
+      if (f.mesh.kind[v] == VertexKind::Interior)
+      {
+        const double s = (v % 2 == 0) ? 0.09 : -0.09;
+        f.mesh.points[v] += Vec3(s, -0.7 * s, 0.4 * s);
+        f.mesh.setMetric(static_cast<int>(v), f.metric.at(f.mesh.points[v]));
+      }
+    }
+    for (auto& q : f.mesh.qualityCache)
+    {
+      q = -1.0;
+    }
+  };
+  BoxFixture free, limited, wide;
+  for (BoxFixture* f : { &free, &limited, &wide })
+  {
+    distort(*f);
+  }
+  const std::size_t freeSwaps = reconnectionSweep(free.ctx, 1.0, 1e-3);
+  ASSERT_GT(freeSwaps, 0u) << "a Kuhn-split grid has swaps that raise its worst quality";
+  free.expectValid();
+  // No new edge can be in [10, 0]: every swap makes one, so none is done.
+  EXPECT_EQ(reconnectionSweep(limited.ctx, 1.0, 1e-3, EdgeLengthLimits{ 10.0, 0.0 }), 0u);
+  EXPECT_EQ(limited.stats.swapped, 0u);
+  // Limits every new edge meets change nothing.
+  EXPECT_EQ(reconnectionSweep(wide.ctx, 1.0, 1e-3, EdgeLengthLimits{ 1e-6, 1e6 }), freeSwaps);
 }
