@@ -138,6 +138,28 @@ void addArray(vtkDataSetAttributes* from, vtkDataSetAttributes* target, vtkDataA
   }
 }
 
+/// The target keeps its own array of that name (no overwrite): computing it would be wasted.
+bool shadowed(vtkDataArray* a, vtkDataSetAttributes* target, const FieldTransferOptions& options)
+{
+  return !options.overwrite && a->GetName() && target->GetArray(a->GetName());
+}
+
+/// Whether `from` has arrays the target may receive. With overwrite that is any array (so the
+/// report always counts outside points); otherwise arrays the target already has do not count.
+bool hasCandidates(vtkDataSetAttributes* from, vtkDataSetAttributes* target,
+  const FieldTransferOptions& options)
+{
+  for (int k = 0; k < from->GetNumberOfArrays(); ++k)
+  {
+    vtkDataArray* a = from->GetArray(k);
+    if (!a || !shadowed(a, target, options))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 } // namespace
 
 FieldTransferReport transferFields(vtkUnstructuredGrid* source, const TetrahedralizeResult& cells,
@@ -148,10 +170,12 @@ FieldTransferReport transferFields(vtkUnstructuredGrid* source, const Tetrahedra
   const std::vector<Vec3> points =
     target->GetPoints() ? toCorePoints(target->GetPoints()) : std::vector<Vec3>{};
   const std::vector<Vec3> centroids =
-    source->GetCellData()->GetNumberOfArrays() > 0 ? cellCentroids(target) : std::vector<Vec3>{};
+    hasCandidates(source->GetCellData(), target->GetCellData(), options) ? cellCentroids(target)
+                                                                          : std::vector<Vec3>{};
   const TransferMap map = buildTransferMap(sourceMesh,
-    source->GetPointData()->GetNumberOfArrays() > 0 ? points : std::vector<Vec3>{}, centroids,
-    progress);
+    hasCandidates(source->GetPointData(), target->GetPointData(), options) ? points
+                                                                            : std::vector<Vec3>{},
+    centroids, progress);
   report.outsidePoints = map.outsidePoints;
   report.maxDistance = map.maxDistance;
 
@@ -159,7 +183,7 @@ FieldTransferReport transferFields(vtkUnstructuredGrid* source, const Tetrahedra
   for (int k = 0; k < spd->GetNumberOfArrays(); ++k)
   {
     vtkDataArray* a = spd->GetArray(k);
-    if (!a || skipped(a->GetName(), options) ||
+    if (!a || skipped(a->GetName(), options) || shadowed(a, target->GetPointData(), options) ||
       a->GetNumberOfTuples() < source->GetNumberOfPoints())
     {
       continue;
@@ -192,7 +216,8 @@ FieldTransferReport transferFields(vtkUnstructuredGrid* source, const Tetrahedra
   for (int k = 0; k < scd->GetNumberOfArrays(); ++k)
   {
     vtkDataArray* a = scd->GetArray(k);
-    if (!a || skipped(a->GetName(), options) || a->GetNumberOfTuples() < source->GetNumberOfCells())
+    if (!a || skipped(a->GetName(), options) || shadowed(a, target->GetCellData(), options) ||
+      a->GetNumberOfTuples() < source->GetNumberOfCells())
     {
       continue;
     }

@@ -24,7 +24,9 @@ namespace metricalign
 
 struct FieldTransferOptions
 {
-  /// Replace target arrays of the same name (otherwise the target's own arrays win).
+  /// Replace target arrays of the same name (otherwise the target's own arrays win and the
+  /// shadowed source arrays are not interpolated at all; with nothing left to carry, target
+  /// points or cells are not even located, so the report then counts no outside points).
   bool overwrite = false;
   /// Array names never transferred (point and cell).
   std::vector<std::string> skip;
