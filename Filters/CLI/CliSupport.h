@@ -49,7 +49,7 @@ Arguments parseArguments(int argc, char** argv, int first);
 bool endsWith(const std::string& s, const std::string& suffix);
 /// Reads a .vtu or legacy .vtk unstructured grid; throws std::runtime_error with the reason.
 vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path);
-/// Writes .vtu (inline binary, zlib) or legacy binary .vtk by extension.
+/// Writes .vtu (inline binary, zlib level 1) or legacy binary .vtk by extension.
 void writeGrid(vtkUnstructuredGrid* grid, const std::string& path);
 /// Selects the metric array by name, or the active point tensors / "Metric" when name is empty.
 void selectMetric(vtkAlgorithm* filter, vtkUnstructuredGrid* grid, const std::string& name);
