@@ -3,26 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 
 namespace metricalign
 {
 
 namespace
 {
-using CellKey = std::array<std::int64_t, 3>;
-
-struct CellKeyHash
-{
-  std::size_t operator()(const CellKey& k) const
-  {
-    // Large odd multipliers spread neighbouring cells over the table.
-    const std::uint64_t h = static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ull ^
-      static_cast<std::uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4Full ^ static_cast<std::uint64_t>(k[2]) * 0x165667B19E3779F9ull;
-    return static_cast<std::size_t>(h ^ (h >> 29));
-  }
-};
-
 int findRoot(std::vector<int>& parent, int v)
 {
   while (parent[v] != v)
@@ -48,6 +34,47 @@ bool coincident(const Vec3& a, const Vec3& b, double tolerance)
 {
   return (a - b).cwiseAbs().maxCoeff() <= tolerance;
 }
+
+using IdIterator = std::vector<int>::iterator;
+
+/// Unites the coincident points among ids [first, last). Points are split into runs whose
+/// coordinate `axis` chains within the tolerance (consecutive sorted values at most tolerance
+/// apart): two coincident points always share a run, on every axis. After the three axes the
+/// runs are tiny (a point and its copies), and their pairs are tested directly. Cost
+/// O(n log n), also on grids whose points share planes and lines.
+void uniteCoincident(const std::vector<Vec3>& points, double tolerance, int axis, IdIterator first,
+  IdIterator last, std::vector<int>& parent)
+{
+  if (axis == 3)
+  {
+    for (IdIterator a = first; a != last; ++a)
+    {
+      for (IdIterator b = a + 1; b != last; ++b)
+      {
+        if (coincident(points[*a], points[*b], tolerance))
+        {
+          unite(parent, *a, *b);
+        }
+      }
+    }
+    return;
+  }
+  std::sort(first, last, [&points, axis](int a, int b) {
+    return points[a][axis] != points[b][axis] ? points[a][axis] < points[b][axis] : a < b;
+  });
+  IdIterator run = first;
+  for (IdIterator k = first; k != last; ++k)
+  {
+    if (k + 1 == last || points[*(k + 1)][axis] - points[*k][axis] > tolerance)
+    {
+      if (k != run)
+      {
+        uniteCoincident(points, tolerance, axis + 1, run, k + 1, parent);
+      }
+      run = k + 1;
+    }
+  }
+}
 } // namespace
 
 WeldResult findCoincidentPoints(const std::vector<Vec3>& points, double tolerance)
@@ -55,49 +82,17 @@ WeldResult findCoincidentPoints(const std::vector<Vec3>& points, double toleranc
   const int n = static_cast<int>(points.size());
   WeldResult result;
   std::vector<int> parent(points.size());
+  std::vector<int> ids;
+  ids.reserve(points.size());
   for (int v = 0; v < n; ++v)
   {
     parent[v] = v;
-  }
-  // Exact duplicates need a cell size too; any positive one works for them.
-  const double cell = tolerance > 0.0 ? tolerance : 1.0;
-  std::unordered_map<CellKey, std::vector<int>, CellKeyHash> grid;
-  grid.reserve(points.size());
-  auto keyOf = [cell](const Vec3& p) {
-    return CellKey{ { static_cast<std::int64_t>(std::floor(p[0] / cell)),
-      static_cast<std::int64_t>(std::floor(p[1] / cell)), static_cast<std::int64_t>(std::floor(p[2] / cell)) } };
-  };
-  for (int v = 0; v < n; ++v)
-  {
-    const Vec3& p = points[v];
-    if (!p.allFinite())
+    if (points[v].allFinite())
     {
-      continue;
+      ids.push_back(v);
     }
-    const CellKey k = keyOf(p);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-    {
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-      {
-        for (std::int64_t dz = -1; dz <= 1; ++dz)
-        {
-          const auto it = grid.find(CellKey{ { k[0] + dx, k[1] + dy, k[2] + dz } });
-          if (it == grid.end())
-          {
-            continue;
-          }
-          for (int u : it->second)
-          {
-            if (coincident(points[u], p, tolerance))
-            {
-              unite(parent, u, v);
-            }
-          }
-        }
-      }
-    }
-    grid[k].push_back(v);
   }
+  uniteCoincident(points, std::max(tolerance, 0.0), 0, ids.begin(), ids.end(), parent);
   result.canonical.resize(points.size());
   for (int v = 0; v < n; ++v)
   {

@@ -4,8 +4,8 @@
 /// instead of meshes glued along an internal crack.
 ///
 /// Two points are coincident when |p - q|_inf <= tolerance. Each point maps to the
-/// smallest id of its coincidence group (found with a hash grid of cell size `tolerance`, so
-/// the cost is linear); tets are rewritten through that map and tets that then repeat a
+/// smallest id of its coincidence group (found by splitting the points, axis by axis, into
+/// runs of coordinates chained within `tolerance`, so the cost is O(n log n)); tets are rewritten through that map and tets that then repeat a
 /// vertex are dropped. Points themselves are kept (unused copies are simply unreferenced).
 #pragma once
 

@@ -68,3 +68,54 @@ TEST(CoincidentPoints, RelativeToleranceScalesWithTheBox)
   EXPECT_DOUBLE_EQ(relativeWeldTolerance(p, 1e-10), 5e-10);
   EXPECT_EQ(relativeWeldTolerance({}, 1e-10), 0.0);
 }
+
+// A lattice (points share planes and lines) with shifted copies of some of its points, in
+// shuffled order: every copy maps to the smallest id among the lattice point and its copies,
+// as a brute-force union of all pairs within the tolerance says.
+TEST(CoincidentPoints, LatticeCopiesMatchBruteForce)
+{
+  const double h = 0.1, tolerance = 1e-6;
+  std::vector<Vec3> p;
+  for (int i = 0; i < 9; ++i)
+    for (int j = 0; j < 9; ++j)
+      for (int k = 0; k < 9; ++k)
+        p.emplace_back(i * h, j * h, k * h);
+  const std::size_t lattice = p.size();
+  for (std::size_t c = 0; c < lattice; c += 7)
+  {
+    // Copies within the tolerance on every axis (one of them just inside it on x), and one
+    // outside it.
+    p.push_back(p[c] + Vec3(0.999 * tolerance, -0.5 * tolerance, 0.25 * tolerance));
+    p.push_back(p[c] + Vec3(-0.3 * tolerance, 0.0, -0.9 * tolerance));
+    p.push_back(p[c] + Vec3(0.0, 0.0, 3.0 * tolerance));
+  }
+  std::vector<int> order(p.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = static_cast<int>((i * 7919) % order.size()); // 7919 is prime to the size
+  std::vector<Vec3> shuffled(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    shuffled[static_cast<std::size_t>(order[i])] = p[i];
+
+  std::vector<int> expected(shuffled.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    expected[i] = static_cast<int>(i);
+  bool changed = true;
+  while (changed) // min-label propagation over all coincident pairs: the group's smallest id
+  {
+    changed = false;
+    for (std::size_t a = 0; a < shuffled.size(); ++a)
+      for (std::size_t b = a + 1; b < shuffled.size(); ++b)
+        if ((shuffled[a] - shuffled[b]).cwiseAbs().maxCoeff() <= tolerance && expected[a] != expected[b])
+        {
+          expected[a] = expected[b] = std::min(expected[a], expected[b]);
+          changed = true;
+        }
+  }
+  const WeldResult r = findCoincidentPoints(shuffled, tolerance);
+  EXPECT_EQ(r.canonical, expected);
+  std::size_t welded = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+    welded += expected[i] != static_cast<int>(i) ? 1 : 0;
+  EXPECT_EQ(r.weldedPoints, welded);
+  EXPECT_EQ(welded, 2 * ((lattice + 6) / 7)); // the two near copies of each sampled point
+}
