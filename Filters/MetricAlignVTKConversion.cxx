@@ -163,6 +163,14 @@ std::vector<Vec3> toCorePoints(vtkPoints* points)
     return result;
   }
   result.resize(static_cast<std::size_t>(points->GetNumberOfPoints()));
+  // The usual case, double coordinates in one block: a plain copy (Vec3 is 3 packed doubles).
+  auto* doubles = vtkDoubleArray::FastDownCast(points->GetData());
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be 3 packed doubles");
+  if (doubles && doubles->GetNumberOfComponents() == 3)
+  {
+    std::copy_n(doubles->GetPointer(0), 3 * result.size(), result.data()->data());
+    return result;
+  }
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
   {
     double p[3];
@@ -183,10 +191,21 @@ TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vect
   std::vector<unsigned char> types(static_cast<std::size_t>(numCells), 0);
   if (cells && numCells > 0)
   {
-    const auto offsetRange = vtk::DataArrayValueRange<1>(cells->GetOffsetsArray());
-    std::copy(offsetRange.begin(), offsetRange.end(), offsets.begin());
-    const auto connRange = vtk::DataArrayValueRange<1>(cells->GetConnectivityArray());
-    connectivity.assign(connRange.begin(), connRange.end());
+    if (cells->IsStorage64Bit())
+    {
+      // Typed arrays: copied without a virtual call per value.
+      const auto offsetRange = vtk::DataArrayValueRange<1>(cells->GetOffsetsArray64());
+      std::copy(offsetRange.begin(), offsetRange.end(), offsets.begin());
+      const auto connRange = vtk::DataArrayValueRange<1>(cells->GetConnectivityArray64());
+      connectivity.assign(connRange.begin(), connRange.end());
+    }
+    else
+    {
+      const auto offsetRange = vtk::DataArrayValueRange<1>(cells->GetOffsetsArray32());
+      std::copy(offsetRange.begin(), offsetRange.end(), offsets.begin());
+      const auto connRange = vtk::DataArrayValueRange<1>(cells->GetConnectivityArray32());
+      connectivity.assign(connRange.begin(), connRange.end());
+    }
     if (canonical)
     {
       for (std::int64_t& id : connectivity)
@@ -194,9 +213,17 @@ TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vect
         id = (id >= 0 && id < static_cast<std::int64_t>(canonical->size())) ? (*canonical)[id] : id;
       }
     }
-    for (vtkIdType c = 0; c < numCells; ++c)
+    vtkUnsignedCharArray* typeArray = grid->GetCellTypesArray();
+    if (typeArray && typeArray->GetNumberOfValues() == numCells)
     {
-      types[static_cast<std::size_t>(c)] = static_cast<unsigned char>(grid->GetCellType(c));
+      std::copy_n(typeArray->GetPointer(0), types.size(), types.begin());
+    }
+    else
+    {
+      for (vtkIdType c = 0; c < numCells; ++c)
+      {
+        types[static_cast<std::size_t>(c)] = static_cast<unsigned char>(grid->GetCellType(c));
+      }
     }
   }
   CellArrays arrays{ offsets.data(), connectivity.data(), types.data(),

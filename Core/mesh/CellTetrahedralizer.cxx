@@ -261,7 +261,7 @@ public:
   {
     faces_.clear();
     for (const Polygon& local :
-      localFaces(type == kVtkVoxel ? static_cast<unsigned char>(kVtkHexahedron) : type))
+      facesOf(type == kVtkVoxel ? static_cast<unsigned char>(kVtkHexahedron) : type))
     {
       faces_.push_back(globalFace(local, ids));
     }
@@ -312,6 +312,17 @@ public:
   }
 
 private:
+  /// localFaces(type), built once per type and splitter (not once per cell).
+  const std::vector<Polygon>& facesOf(unsigned char type)
+  {
+    std::vector<Polygon>& faces = localFaceCache_[type];
+    if (faces.empty())
+    {
+      faces = localFaces(type);
+    }
+    return faces;
+  }
+
   double zeroVolumeTolerance(const std::vector<int>& ids) const
   {
     Eigen::AlignedBox3d box;
@@ -375,6 +386,7 @@ private:
 
   const std::vector<Vec3>& points_;
   TetrahedralizeResult& result_;
+  std::array<std::vector<Polygon>, 256> localFaceCache_;
   std::vector<Polygon> faces_;
   std::vector<std::array<int, 4>> tets_;
   std::vector<double> volumes_;
@@ -425,6 +437,13 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
     result.message = "null cell arrays";
     return result;
   }
+  std::size_t expectedTets = 0;
+  for (std::size_t c = 0; c < cells.numCells; ++c)
+  {
+    expectedTets += static_cast<std::size_t>(expectedTetCount(cells.types[c]));
+  }
+  result.mesh.tets.reserve(expectedTets);
+  result.parentCell.reserve(expectedTets);
   CellSplitter splitter(points, result);
   std::vector<int> ids;
   static constexpr std::array<int, 8> kHexFromVoxel{ { 0, 1, 3, 2, 4, 5, 7, 6 } };
