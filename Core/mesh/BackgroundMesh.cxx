@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <future>
 #include <limits>
 #include <stdexcept>
+#include <system_error>
 #include <utility>
 
 namespace metricalign
@@ -119,6 +121,17 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
     bounds_.extend(p);
   }
   diagonal_ = mesh_.points.empty() ? 0.0 : bounds_.diagonal().norm();
+  // The tet tree (about a third of the construction) reads only the points and tets: it is
+  // built on a second thread while this one computes the rest (the same tree either way).
+  std::future<BoxTree> tetTree;
+  try
+  {
+    tetTree = std::async(std::launch::async, [this] { return BoxTree(tetBoxes()); });
+  }
+  catch (const std::system_error&)
+  {
+    tetTree = std::async(std::launch::deferred, [this] { return BoxTree(tetBoxes()); });
+  }
   const std::vector<int> internalPoint = mortonPointOrder();
   resizeLarge(pointRecords_, metrics_.size());
   for (std::size_t i = 0; i < metrics_.size(); ++i)
@@ -149,21 +162,7 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
     }
   }
 
-  // Boxes slightly inflated so points on a face are inside the box of both of its tets.
-  const Vec3 pad = Vec3::Constant(1e-10 * diagonal_);
-  std::vector<Box3> boxes(mesh_.tets.size());
-  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
-  {
-    Box3 box;
-    for (int v : mesh_.tets[t])
-    {
-      box.extend(mesh_.points[static_cast<std::size_t>(v)]);
-    }
-    boxes[t] = Box3(box.min() - pad, box.max() + pad);
-  }
-  tetTree_ = BoxTree(boxes);
-
-  boxes.clear();
+  std::vector<Box3> boxes;
   for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
   {
     for (int i = 0; i < 4; ++i)
@@ -182,6 +181,24 @@ BackgroundMesh::BackgroundMesh(TetMesh mesh, std::vector<Metric> pointMetrics)
   }
   boundaryTree_ = BoxTree(boxes);
   buildSeedGrid();
+  tetTree_ = tetTree.get();
+}
+
+std::vector<Box3> BackgroundMesh::tetBoxes() const
+{
+  // Boxes slightly inflated so points on a face are inside the box of both of its tets.
+  const Vec3 pad = Vec3::Constant(1e-10 * diagonal_);
+  std::vector<Box3> boxes(mesh_.tets.size());
+  for (std::size_t t = 0; t < mesh_.tets.size(); ++t)
+  {
+    Box3 box;
+    for (int v : mesh_.tets[t])
+    {
+      box.extend(mesh_.points[static_cast<std::size_t>(v)]);
+    }
+    boxes[t] = Box3(box.min() - pad, box.max() + pad);
+  }
+  return boxes;
 }
 
 std::vector<int> BackgroundMesh::mortonPointOrder() const

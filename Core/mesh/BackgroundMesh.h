@@ -16,6 +16,7 @@
 /// carries its seed's neighbours and vertices, and each tet the vertex across each face, so
 /// most of the records a query needs are requested before their ids would otherwise be known.
 /// Extra memory: 16 bytes per tet and 32 per seed cell (about 4 tets per cell).
+/// Construction builds the tet tree on a second thread (std::async) next to the rest.
 #pragma once
 
 #include "mesh/BoxTree.h"
@@ -78,6 +79,8 @@ private:
   /// prefetchMetric, its point records.
   int seedTet(const Vec3& p, bool prefetchMetric) const;
   void buildSeedGrid();
+  /// Bounding box of every tet, inflated by 1e-10 diagonal (for tetTree_).
+  std::vector<Box3> tetBoxes() const;
   void fillEmptySeeds();
   std::size_t gridCell(const Vec3& p) const;
 
