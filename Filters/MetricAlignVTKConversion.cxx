@@ -101,8 +101,15 @@ bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
   }
   const vtkIdType numTuples = array->GetNumberOfTuples();
   std::vector<double> values(static_cast<std::size_t>(numTuples) * numComponents);
-  const auto range = vtk::DataArrayValueRange(array);
-  std::copy(range.begin(), range.end(), values.begin());
+  if (auto* doubles = vtkDoubleArray::FastDownCast(array))
+  {
+    std::copy_n(doubles->GetPointer(0), values.size(), values.begin());
+  }
+  else
+  {
+    const auto range = vtk::DataArrayValueRange(array);
+    std::copy(range.begin(), range.end(), values.begin());
+  }
   const MetricValidationResult result = convertMetrics(
     values.data(), static_cast<std::size_t>(numTuples), numComponents, options, metrics);
   message = result.message;

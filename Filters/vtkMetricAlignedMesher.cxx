@@ -29,7 +29,8 @@
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
 
-#include <map>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkMetricAlignedMesher);
 
@@ -123,19 +124,22 @@ vtkSmartPointer<vtkPolyData> toVTKBoundary(const AdaptResult& result)
   auto surface = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  std::map<int, vtkIdType> used;
+  // Surface point ids in order of first use (-1: not on the boundary yet).
+  std::vector<vtkIdType> used(result.points.size(), -1);
   vtkNew<vtkCellArray> triangles;
+  triangles->AllocateExact(static_cast<vtkIdType>(result.boundaryFaces.size()),
+    3 * static_cast<vtkIdType>(result.boundaryFaces.size()));
   for (const auto& face : result.boundaryFaces)
   {
     vtkIdType ids[3];
     for (int k = 0; k < 3; ++k)
     {
-      auto it = used.find(face[k]);
-      if (it == used.end())
+      vtkIdType& id = used[static_cast<std::size_t>(face[k])];
+      if (id < 0)
       {
-        it = used.emplace(face[k], points->InsertNextPoint(result.points[face[k]].data())).first;
+        id = points->InsertNextPoint(result.points[face[k]].data());
       }
-      ids[k] = it->second;
+      ids[k] = id;
     }
     triangles->InsertNextCell(3, ids);
   }
@@ -255,7 +259,7 @@ int vtkMetricAlignedMesher::RequestData(
   }
 
   this->SetProgressText("building the background mesh");
-  const BackgroundMesh background(cells.mesh, metrics);
+  const BackgroundMesh background(cells.mesh, std::move(metrics));
 
   AdaptInput adaptInput;
   adaptInput.points = &cells.mesh.points;
