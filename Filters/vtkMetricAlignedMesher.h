@@ -51,7 +51,7 @@ public:
   ///@{
   /// What happens to the input's interior points. AUTO (default) keeps them and adapts the
   /// mesh in place when the input already conforms to the metric (>= 90% of its edges in
-  /// [1/sqrt2, sqrt2] and worst quality >= 0.1; for ORTHOGONAL placement >= 85% in band and
+  /// [1/sqrt2, sqrt2] and worst quality >= 0.05; for ORTHOGONAL placement >= 85% in band and
   /// >= 40% of its edges aligned), as the previous pass of an adaptation loop does; otherwise the volume is
   /// re-placed. REPLACE always re-places; KEEP always adapts in place.
   vtkSetClampMacro(InputPoints, int, INPUT_POINTS_AUTO, INPUT_POINTS_KEEP);

@@ -66,7 +66,7 @@
         <Documentation>
           What happens to the input's interior points. Auto: kept, and the mesh adapted in
           place by split, collapse, swap and smoothing, when the input already conforms to the
-          metric (at least 90% of its edges in [1/sqrt2, sqrt2] and worst quality at least 0.1;
+          metric (at least 90% of its edges in [1/sqrt2, sqrt2] and worst quality at least 0.05;
           for Orthogonal placement at least 85% in band and 40% of its edges aligned), as the previous
           pass of an adaptation loop does; otherwise removed and the volume re-placed by the
           Placement strategy. Replace: always re-placed. Keep: always adapted in place. The

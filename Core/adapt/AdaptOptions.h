@@ -25,7 +25,7 @@ struct AdaptOptions
 {
   PointPlacement placement = PointPlacement::Orthogonal;
   /// Auto keeps the input's points when >= 90% of its edges are in [1/sqrt2, sqrt2] and its
-  /// worst quality is >= 0.1; for orthogonal placement >= 85% in band and >= 40% aligned.
+  /// worst quality is >= 0.05; for orthogonal placement >= 85% in band and >= 40% aligned.
   InputPoints inputPoints = InputPoints::Auto;
   /// Boundary edges whose faces' normals differ by more than this are ridges [0, 180] deg.
   double featureAngleDeg = 30.0;

@@ -24,7 +24,11 @@ struct InputConformity
 struct ConformityThresholds
 {
   double edgesInBand = 0.9;
-  double minQuality = 0.1;
+  /// In place, the optimiser mends tets above ~0.05 but not the near-flat ones a first pass
+  /// from a coarse box leaves (polar-1 h0=0.001 through the CLI: inputs at min Q 0.06-0.09
+  /// kept gave 96% in band and min Q 0.06-0.12 at 1-2 s per pass, re-placed 92% and 0.05-0.09
+  /// at 7-9 s; an input at 0.02 kept its near-flat tets).
+  double minQuality = 0.05;
   /// Orthogonal placement only: a mesh below this would keep its chance orientation.
   double aligned = 0.4;
   /// Orthogonal placement's band threshold: its lattice optimisation only repairs what leaves

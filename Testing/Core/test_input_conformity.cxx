@@ -1,6 +1,7 @@
 // Tests of InputPoints (Auto / Replace / Keep) and the input conformity it is decided on.
 #include "test_adapt_meshes.h"
 
+#include "adapt/InputConformity.h"
 #include "adapt/MeshAdapter.h"
 #include "metric/AnalyticMetric.h"
 
@@ -141,4 +142,15 @@ TEST(InputConformity, TargetsNotMetFollowThePlacement)
   EXPECT_FALSE(mentions(lattice, "< 0.45"));
   const bool outside = lattice.stats.minEdgeLength < 0.4 || lattice.stats.maxEdgeLength > 2.5;
   EXPECT_EQ(mentions(lattice, "[0.4, 2.5]"), outside);
+}
+
+TEST(InputConformity, AutoRuleThresholds)
+{
+  // Band and worst quality for every placement; band 85% and aligned 40% for the lattice.
+  EXPECT_TRUE(conformsEnough({ 0.95, 0.06, -1.0 }, false));
+  EXPECT_FALSE(conformsEnough({ 0.95, 0.04, -1.0 }, false)) << "near-flat tets: re-place";
+  EXPECT_FALSE(conformsEnough({ 0.89, 0.5, -1.0 }, false));
+  EXPECT_TRUE(conformsEnough({ 0.87, 0.5, 0.45 }, true));
+  EXPECT_FALSE(conformsEnough({ 0.87, 0.5, 0.35 }, true)) << "chance alignment: re-place";
+  EXPECT_FALSE(conformsEnough({ 0.84, 0.5, 0.55 }, true));
 }
