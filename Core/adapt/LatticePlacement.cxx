@@ -304,17 +304,20 @@ void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, TryCan
 
 /// Re-seeds where the lattice did not reach (a flood can die against the boundary or be cut
 /// off by a narrow passage): the centroid of a tet with an edge longer than 4 and no vertex on
-/// the lattice (`onLattice(v)`), if it is clear of every point by two metric units, is
-/// inserted (weight `heavy`) and handed to `startFlood`. A long tet with a lattice vertex is a
+/// the lattice (`parity[v] >= 0`), if it is clear of every point by two metric units, is
+/// inserted (weight `heavy`, parity 0), queued on `front` and `flood()` run from it. A long tet
+/// with a lattice vertex is a
 /// gap the lattice reached but could not fill (the coarse input's removal leaves such tets
 /// when the input is as fine as the lattice): a second lattice there would collide with the
 /// first (a 20^3 input at h = 0.05 made 2x the points, 54% of edges in band), so it is left
 /// to the optimisation's splits like smaller gaps. Tets are scanned in index order
 /// (deterministic). Returns the number of seeds inserted.
-template <class OnLattice, class StartFlood>
-std::size_t reseedUnreached(AdaptContext& ctx, double heavy, OnLattice onLattice, StartFlood startFlood)
+template <class Flood>
+std::size_t reseedUnreached(
+  AdaptContext& ctx, double heavy, std::vector<signed char>& parity, std::deque<int>& front, Flood flood)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
   std::size_t inserted = 0;
   for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
   {
@@ -350,7 +353,10 @@ std::size_t reseedUnreached(AdaptContext& ctx, double heavy, OnLattice onLattice
       {
         ++inserted;
         ++seeded;
-        startFlood(pv);
+        parity.resize(mesh.points.size(), -1);
+        parity[pv] = 0;
+        front.push_back(pv);
+        flood();
       }
     }
     if (seeded == 0)
@@ -409,13 +415,7 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
     });
   };
   flood();
-  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
-  inserted += reseedUnreached(ctx, heavy, onLattice, [&](int pv) {
-    parity.resize(mesh.points.size(), -1);
-    parity[pv] = 0;
-    front.push_back(pv);
-    flood();
-  });
+  inserted += reseedUnreached(ctx, heavy, parity, front, flood);
   return inserted;
 }
 
@@ -667,13 +667,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     });
   };
   front.clear();
-  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
-  inserted += reseedUnreached(ctx, heavy, onLattice, [&](int pv) {
-    parity.resize(mesh.points.size(), -1);
-    parity[pv] = 0;
-    front.push_back(pv);
-    flood();
-  });
+  inserted += reseedUnreached(ctx, heavy, parity, front, flood);
   return inserted;
 }
 } // namespace metricalign
