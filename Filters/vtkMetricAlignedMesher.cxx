@@ -266,6 +266,7 @@ int vtkMetricAlignedMesher::RequestData(
   adaptInput.tets = &cells.mesh.tets;
   adaptInput.tetRegion = regions ? &tetRegion : nullptr;
   adaptInput.metric = &background;
+  adaptInput.pointMetrics = &background.pointMetrics();
   std::vector<std::array<int, 3>> taggedFaces;
   std::vector<int> faceTags;
   collectTaggedFaces(input, this->BoundaryRegionArrayName, weld.canonical, taggedFaces, faceTags);

@@ -74,6 +74,9 @@ bool inMetricSphere(const AdaptContext& ctx, int t, const Vec3& p, double wp, co
 }
 } // namespace
 
+/// Shrink rounds that remove one offending tet each; later rounds remove all of them at once.
+constexpr int kSingleShrinkRounds = 8;
+
 InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
   std::vector<int>* newTets, double weight)
 {
@@ -132,8 +135,12 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
       }
     }
   }
-  // Shrink until star-shaped and vertex-preserving.
-  std::vector<char> inCav;
+  // Shrink until star-shaped and vertex-preserving: one offending tet per round for the first
+  // rounds, then every offending tet of a round at once (the cavity kept connected to t0).
+  // Cavities of thousands of flat tets (a coarse volume between a refined surface: cube-linear
+  // from a 10^3 box through the CLI) took up to 100 rounds over the whole cavity each: 15-20 s
+  // of placement instead of 3. The lattice shrinks by one (AdaptContext::shrinkCavitiesByOne).
+  std::vector<int> faceVerts, offending;
   for (int round = 0; round < 100; ++round)
   {
     const unsigned cs = mesh.nextStamp();
@@ -141,11 +148,16 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     {
       mesh.tetStamp[t] = cs;
     }
-    int bad = -1;
-    std::vector<int> faceVerts;
+    faceVerts.clear();
+    offending.clear();
+    const bool batch = !ctx.shrinkCavitiesByOne && round >= kSingleShrinkRounds;
     for (int t : cavity)
     {
-      for (int i = 0; i < 4 && bad < 0; ++i)
+      if (!batch && !offending.empty())
+      {
+        break;
+      }
+      for (int i = 0; i < 4; ++i)
       {
         const int n = mesh.neighbours[t][i];
         if (n >= 0 && mesh.tetStamp[n] == cs)
@@ -157,7 +169,8 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
         q[i] = p;
         if (!isSoundTet(q[0], q[1], q[2], q[3]))
         {
-          bad = t;
+          offending.push_back(t);
+          break;
         }
         for (int j = 0; j < 4; ++j)
         {
@@ -167,39 +180,56 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
           }
         }
       }
-      if (bad >= 0)
-      {
-        break;
-      }
     }
-    if (bad < 0)
+    if (offending.empty())
     {
-      // Every vertex of the cavity must remain on its boundary.
+      // Every vertex of the cavity must remain on its boundary: one tet of each swallowed
+      // vertex leaves the cavity (t0 only when it is the vertex's last one).
       std::sort(faceVerts.begin(), faceVerts.end());
+      std::vector<int> swallowed;
       for (int t : cavity)
       {
-        for (int j = 0; j < 4 && bad < 0; ++j)
+        for (int w : mesh.tets[t])
         {
-          if (!std::binary_search(faceVerts.begin(), faceVerts.end(), mesh.tets[t][j]))
+          if (!std::binary_search(faceVerts.begin(), faceVerts.end(), w))
           {
-            bad = t;
+            swallowed.push_back(w);
           }
         }
-        if (bad >= 0)
+      }
+      std::sort(swallowed.begin(), swallowed.end());
+      swallowed.erase(std::unique(swallowed.begin(), swallowed.end()), swallowed.end());
+      for (int w : swallowed)
+      {
+        int pick = -1;
+        for (int t : cavity)
+        {
+          if (mesh.localIndex(t, w) >= 0 && (pick < 0 || pick == t0))
+          {
+            pick = t;
+          }
+        }
+        offending.push_back(pick);
+        if (!batch)
         {
           break;
         }
       }
     }
-    if (bad < 0)
+    if (offending.empty())
     {
       break;
     }
-    if (bad == t0)
+    if (std::find(offending.begin(), offending.end(), t0) != offending.end())
     {
       return InsertStatus::Failed;
     }
-    cavity.erase(std::find(cavity.begin(), cavity.end(), bad));
+    const unsigned os = mesh.nextStamp();
+    for (int t : offending)
+    {
+      mesh.tetStamp[t] = os;
+    }
+    cavity.erase(std::remove_if(cavity.begin(), cavity.end(), [&](int t) { return mesh.tetStamp[t] == os; }), cavity.end());
     // Keep the cavity connected to t0.
     const unsigned rs = mesh.nextStamp();
     for (int t : cavity)

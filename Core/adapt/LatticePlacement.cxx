@@ -276,10 +276,31 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
   return seedTets;
 }
 
+/// Principal frames carried by the flood's points (indexed by vertex id; empty: none yet).
+using FloodFrames = std::vector<std::array<Vec3, 3>>;
+
+/// Frame of vertex v for the flood: its carried frame, or the seed frame of its metric.
+std::array<Vec3, 3>& floodFrameOf(AdaptContext& ctx, FloodFrames& frames, int v)
+{
+  if (static_cast<std::size_t>(v) >= frames.size())
+  {
+    frames.resize(ctx.mesh.points.size());
+  }
+  if (frames[v][0].squaredNorm() == 0.0)
+  {
+    frames[v] = seedFrame(ctx.mesh.metrics[v]);
+  }
+  return frames[v];
+}
+
 /// Breadth-first lattice flood: each queued point, while it is alive, offers its six steps
-/// along its principal directions to `tryCandidate(v, p)`, which queues what it inserts.
+/// (curveStep along the frame it carries) to `tryCandidate(v, node)`, which returns the
+/// vertex it inserted (or -1) and queues it; the new point carries the stepped frame. Each
+/// point stepping along its own eigenvectors instead made neighbours step along unrelated
+/// axes wherever two sizes are (nearly) tied (polar-1's tangential and axial sizes are
+/// equal): the flood then over-filled and lost the lattice's right angles.
 template <class TryCandidate>
-void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, TryCandidate tryCandidate)
+void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, FloodFrames& frames, TryCandidate tryCandidate)
 {
   MutableTetMesh& mesh = ctx.mesh;
   while (!front.empty() && mesh.points.size() < ctx.maxVertices)
@@ -290,14 +311,26 @@ void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, TryCan
     {
       continue;
     }
-    for (const Vec3& p : orthogonalPlacement(mesh.points[v], mesh.metrics[v], spacing))
+    LatticeNode from;
+    from.p = mesh.points[v];
+    from.e = floodFrameOf(ctx, frames, v);
+    for (int k = 0; k < 6; ++k)
     {
       ctx.poll();
       if (mesh.vertexTet[v] < 0)
       {
         break;
       }
-      tryCandidate(v, p);
+      LatticeNode to;
+      if (!curveStep(ctx, from, mesh.vertexTet[v], k / 2, k % 2 == 0 ? 1.0 : -1.0, spacing, to))
+      {
+        continue;
+      }
+      const int pv = tryCandidate(v, to);
+      if (pv >= 0)
+      {
+        floodFrameOf(ctx, frames, pv) = to.e;
+      }
     }
   }
 }
@@ -367,8 +400,9 @@ std::size_t reseedUnreached(
   return inserted;
 }
 
-/// The point-local flood (each point proposes its six steps along its own principal
-/// directions), for metrics whose frame turns over the seed's sheet.
+/// The point-local flood (each point proposes its six steps along the principal directions
+/// nearest the frame it carried from its parent), for metrics whose frame turns over the
+/// seed's sheet.
 std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -399,11 +433,13 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
     ctx.weight[v] = heavy;
   }
   std::size_t inserted = 0;
+  FloodFrames frames;
   auto flood = [&]() {
-    floodFrom(ctx, front, s, [&](int v, const Vec3& p) {
+    floodFrom(ctx, front, s, frames, [&](int v, const LatticeNode& node) {
       int pv = -1;
       const int par = parity[v] == 0 ? 1 : 0;
-      const InsertStatus st = insertPoint(ctx, p, mesh.vertexTet[v], minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
+      const int start = node.tet >= 0 && mesh.alive(node.tet) ? node.tet : mesh.vertexTet[v];
+      const InsertStatus st = insertPoint(ctx, node.p, start, minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
       countInsertStatus(ctx.stats, st);
       if (st == InsertStatus::Inserted)
       {
@@ -411,7 +447,9 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
         parity.resize(mesh.points.size(), -1);
         parity[pv] = static_cast<signed char>(par);
         front.push_back(pv);
+        return pv;
       }
+      return -1;
     });
   };
   flood();
@@ -423,6 +461,18 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 
 std::size_t placeLattice(AdaptContext& ctx)
 {
+  struct ShrinkByOne
+  {
+    AdaptContext& ctx;
+    explicit ShrinkByOne(AdaptContext& c)
+      : ctx(c)
+    {
+      ctx.shrinkCavitiesByOne = true;
+    }
+    ~ShrinkByOne() { ctx.shrinkCavitiesByOne = false; }
+    ShrinkByOne(const ShrinkByOne&) = delete;
+    ShrinkByOne& operator=(const ShrinkByOne&) = delete;
+  } shrinkByOne(ctx);
   MutableTetMesh& mesh = ctx.mesh;
   // One seed per connected component, so that each component grows one consistent lattice
   // (seeds at every boundary point would grow lattices at incommensurate offsets that
@@ -656,14 +706,16 @@ std::size_t placeLattice(AdaptContext& ctx)
     insertPlan(plan);
   }
   // Re-seed where the lattice did not reach: the point-local flood from there.
+  FloodFrames frames;
   auto flood = [&]() {
-    floodFrom(ctx, front, ctx.options.orthogonalSpacing, [&](int v, const Vec3& p) {
-      LatticeNode node;
-      node.p = p;
-      node.tet = mesh.vertexTet[v];
+    floodFrom(ctx, front, ctx.options.orthogonalSpacing, frames, [&](int v, const LatticeNode& step) {
+      LatticeNode node = step;
+      if (node.tet < 0 || !mesh.alive(node.tet))
+      {
+        node.tet = mesh.vertexTet[v];
+      }
       node.parity = parity[v] == 0 ? 1 : 0;
-      node.e = seedFrame(mesh.metrics[v]);
-      tryInsert(node);
+      return tryInsert(node) == InsertStatus::Inserted ? node.vertex : -1;
     });
   };
   front.clear();

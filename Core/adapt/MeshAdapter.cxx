@@ -58,6 +58,14 @@ private:
   Clock::time_point start;
 };
 
+/// Tets below this quality still there after the first cycles lose an interior vertex
+/// (removeSliverVertices): the other operators are length-bounded and can leave a cluster of
+/// flat tets for good (cube-linear h0=0.001 from a 10^3 box through the CLI: 145 tets below
+/// 0.01 after 10 cycles, min Q 0.0005; with the removal 0 and 0.57). Earlier cycles would take
+/// vertices the lattice needs (its transient slivers are repaired by the swaps).
+constexpr double kSliverQuality = 0.05;
+constexpr int kSliverRemovalFromCycle = 2;
+
 std::string where(const Vec3& p)
 {
   std::ostringstream o;
@@ -247,6 +255,11 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     result.message = "adaptMesh: the input has no tetrahedra";
     return result;
   }
+  if (input.pointMetrics && input.pointMetrics->size() != pts.size())
+  {
+    result.message = "adaptMesh: pointMetrics must have one entry per point";
+    return result;
+  }
   if (input.tetRegion && input.tetRegion->size() != tets.size())
   {
     result.message = "adaptMesh: tetRegion must have one entry per tet";
@@ -288,7 +301,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     for (std::size_t v = 0; v < pts.size(); ++v)
     {
       ctx.poll();
-      const Metric m = ctx.metricAt(pts[v]);
+      const Metric m = input.pointMetrics ? (*input.pointMetrics)[v] : ctx.metricAt(pts[v]);
       const double d = m.determinant();
       if (!std::isfinite(d) || !(d > 0.0))
       {
@@ -361,11 +374,19 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
       ++stats.iterations;
       const auto c0 = Clock::now();
-      const std::size_t changes = optimizationCycle(ctx, bands);
+      std::size_t changes = optimizationCycle(ctx, bands);
+      if (it >= kSliverRemovalFromCycle)
+      {
+        changes += removeSliverVertices(ctx, kSliverQuality);
+      }
       stats.changesPerIteration.push_back(changes);
       stats.secondsPerIteration.push_back(std::chrono::duration<double>(Clock::now() - c0).count());
       // Converged when a cycle changes less than 0.2% of the tets (later cycles only churn).
-      if (changes == 0 || (it >= 2 && changes * 500 < mesh.liveTetCount()))
+      // A kept input may stop after its first cycle: it conformed already, and the repeated
+      // cycles only re-smoothed it by tiny steps (cube-linear kept pass: 3 cycles, 66, 20 and 6
+      // changes, 0.5 s; the same band and quality after one).
+      const int minCycles = keepPoints ? 0 : 2;
+      if (changes == 0 || (it >= minCycles && changes * 500 < mesh.liveTetCount()))
       {
         break;
       }

@@ -37,6 +37,9 @@ struct AdaptInput
   const std::vector<std::array<int, 3>>* taggedFaces = nullptr;
   const std::vector<int>* faceTags = nullptr;
   const MetricField* metric = nullptr;
+  /// The metric at each input point, optional (when the metric is known there, e.g. the
+  /// background mesh's own point data): then the metric is not evaluated at the input points.
+  const std::vector<Metric>* pointMetrics = nullptr;
 };
 
 struct AdaptResult

@@ -81,6 +81,64 @@ void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<s
   }
 }
 
+std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::pair<double, int>> slivers;
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  {
+    if (mesh.alive(t))
+    {
+      const double q = ctx.tetQuality(t);
+      if (q < qualityBelow)
+      {
+        slivers.push_back({ q, t });
+      }
+    }
+  }
+  std::sort(slivers.begin(), slivers.end());
+  std::size_t removed = 0;
+  std::vector<int> ballV, nbrs;
+  for (const auto& [q, t] : slivers)
+  {
+    ctx.poll();
+    if (!mesh.alive(t) || ctx.tetQuality(t) > q)
+    {
+      continue; // already repaired by a neighbour's removal
+    }
+    bool done = false;
+    for (int i = 0; i < 4 && !done; ++i)
+    {
+      const int v = mesh.tets[t][i];
+      if (mesh.kind[v] != VertexKind::Interior)
+      {
+        continue;
+      }
+      mesh.ball(v, ballV);
+      mesh.neighboursFromBall(v, ballV, nbrs);
+      std::vector<std::pair<double, int>> order;
+      for (int n : nbrs)
+      {
+        order.push_back({ ctx.edgeLength(v, n), n });
+      }
+      std::sort(order.begin(), order.end());
+      for (const auto& [l, n] : order)
+      {
+        (void)l;
+        // Any edge length: the splits refill what the removal leaves long, whereas no length-
+        // bounded operation can leave a cluster of flat tets (a sheet of nearly coplanar points).
+        if (collapseEdge(ctx, v, n, 2.0 * q, 1e300, ballV))
+        {
+          done = true;
+          break;
+        }
+      }
+    }
+    removed += done ? 1 : 0;
+  }
+  return removed;
+}
+
 namespace
 {
 /// Adds the wall time since the last lap to one of the stats' operator totals.

@@ -43,6 +43,11 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
 /// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
 void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
 
+/// Removes an interior vertex of each tet below `qualityBelow` (worst first) by a collapse onto
+/// a neighbour (nearest first) whose new tets are all at least twice as good, at any edge
+/// length. Returns the number removed.
+std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow);
+
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.
 std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength);

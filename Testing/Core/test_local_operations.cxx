@@ -4,8 +4,10 @@
 
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
+#include "adapt/CavityInsertion.h"
 #include "adapt/EdgeCollapse.h"
 #include "adapt/LocalReconnection.h"
+#include "adapt/MeshOptimization.h"
 #include "adapt/Smoothing.h"
 #include "metric/AnalyticMetric.h"
 
@@ -231,4 +233,141 @@ TEST(LocalReconnection, LengthLimitsRefuseSwapsThatMakeAnEdgeOutsideThem)
   EXPECT_EQ(limited.stats.swapped, 0u);
   // Limits every new edge meets change nothing.
   EXPECT_EQ(reconnectionSweep(wide.ctx, 1.0, 1e-3, EdgeLengthLimits{ 1e-6, 1e6 }), freeSwaps);
+}
+
+namespace
+{
+/// Moves interior vertex v of the fixture's box almost onto the plane of its opposite face in
+/// one of its tets, keeping every tet of its ball positive; returns that tet's new quality
+/// (1 when no such move was found).
+double flattenOneTetOf(BoxFixture& f, int v)
+{
+  std::vector<int> ballV;
+  f.mesh.ball(v, ballV);
+  const Vec3 x = f.mesh.points[v];
+  for (int t : ballV)
+  {
+    Vec3 g = Vec3::Zero();
+    for (int w : f.mesh.tets[t])
+    {
+      if (w != v)
+      {
+        g += f.mesh.points[w] / 3.0;
+      }
+    }
+    for (double fraction : { 0.99, 0.997, 0.999 })
+    {
+      f.mesh.points[v] = x + fraction * (g - x);
+      bool positive = true;
+      for (int u : ballV)
+      {
+        const auto& q = f.mesh.tets[u];
+        positive = positive &&
+          tetVolume(f.mesh.points[q[0]], f.mesh.points[q[1]], f.mesh.points[q[2]], f.mesh.points[q[3]]) > 0.0;
+        f.mesh.qualityCache[u] = -1.0;
+      }
+      if (positive && f.ctx.tetQuality(t) < 0.02)
+      {
+        return f.ctx.tetQuality(t);
+      }
+    }
+  }
+  f.mesh.points[v] = x;
+  for (int u : ballV)
+  {
+    f.mesh.qualityCache[u] = -1.0;
+  }
+  return 1.0;
+}
+
+double worstQuality(BoxFixture& f)
+{
+  double worst = 1.0;
+  for (std::size_t t = 0; t < f.mesh.tets.size(); ++t)
+  {
+    if (f.mesh.alive(static_cast<int>(t)))
+    {
+      worst = std::min(worst, f.ctx.tetQuality(t));
+    }
+  }
+  return worst;
+}
+} // namespace
+
+TEST(SliverRemoval, RemovesTheInteriorVertexOfAFlatTetAtAnyEdgeLength)
+{
+  BoxFixture f;
+  const auto e = f.interiorEdge();
+  const double flat = flattenOneTetOf(f, e[0]);
+  ASSERT_LT(flat, 0.02) << "the fixture could not flatten a tet";
+  const double before = worstQuality(f);
+  std::size_t vertices = 0;
+  for (int t : f.mesh.vertexTet)
+  {
+    vertices += t >= 0 ? 1 : 0;
+  }
+  // Swaps and smoothing are not run: only the removal can repair the tet here.
+  EXPECT_EQ(removeSliverVertices(f.ctx, 0.05), 1u);
+  std::size_t after = 0;
+  for (int t : f.mesh.vertexTet)
+  {
+    after += t >= 0 ? 1 : 0;
+  }
+  EXPECT_EQ(after, vertices - 1);
+  EXPECT_GE(worstQuality(f), std::min(0.05, 2.0 * before));
+  f.expectValid();
+  // Nothing left below the threshold: a second call removes nothing.
+  EXPECT_EQ(removeSliverVertices(f.ctx, 0.05), 0u);
+}
+
+TEST(SliverRemoval, LeavesAGoodMeshAlone)
+{
+  BoxFixture f;
+  EXPECT_EQ(removeSliverVertices(f.ctx, 0.05), 0u); // the box's tets are all above 0.05
+  f.expectValid();
+}
+
+TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidInBothShrinkModes)
+{
+  for (bool byOne : { false, true })
+  {
+    BoxFixture f;
+    // The cleanup's state: interior points collapsed away at any quality, so the box is
+    // filled by long flat tets between its surface points and cavities are large.
+    std::vector<int> interior;
+    for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+    {
+      if (f.mesh.kind[v] == VertexKind::Interior)
+      {
+        interior.push_back(static_cast<int>(v));
+      }
+    }
+    for (int round = 0; round < 3; ++round)
+    {
+      removeVertices(f.ctx, interior, 0.0, 1e300);
+    }
+    f.ctx.shrinkCavitiesByOne = byOne;
+    std::size_t inserted = 0;
+    int start = f.mesh.vertexTet[0];
+    for (int i = 1; i <= 5; ++i)
+    {
+      for (int j = 1; j <= 5; ++j)
+      {
+        for (int k = 1; k <= 5; ++k)
+        {
+          const Vec3 p(i / 6.0 + 0.003 * j, j / 6.0 + 0.002 * k, k / 6.0 + 0.001 * i);
+          int pv = -1;
+          if (insertPoint(f.ctx, p, start, 0.5, &pv) == InsertStatus::Inserted)
+          {
+            ++inserted;
+            start = f.mesh.vertexTet[pv];
+          }
+        }
+      }
+    }
+    EXPECT_GT(inserted, 100u) << "shrink by one: " << byOne;
+    f.expectValid();
+    std::string why;
+    EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
+  }
 }
