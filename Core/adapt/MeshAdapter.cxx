@@ -61,8 +61,9 @@ private:
 /// Tets below this quality still there after the first cycles lose an interior vertex
 /// (removeSliverVertices): the other operators are length-bounded and can leave a cluster of
 /// flat tets for good (cube-linear h0=0.001 from a 10^3 box through the CLI: 145 tets below
-/// 0.01 after 10 cycles, min Q 0.0005; with the removal 0 and 0.57). Earlier cycles would take
-/// vertices the lattice needs (its transient slivers are repaired by the swaps).
+/// 0.01 after 10 cycles, min Q 0.0005; with the removal 0 and 0.57). Earlier cycles of a
+/// re-placed mesh would take vertices the lattice needs (its transient slivers are repaired by
+/// the swaps); a kept input's slivers are persistent by definition, so there it runs at once.
 constexpr double kSliverQuality = 0.05;
 constexpr int kSliverRemovalFromCycle = 2;
 
@@ -375,7 +376,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       ++stats.iterations;
       const auto c0 = Clock::now();
       std::size_t changes = optimizationCycle(ctx, bands);
-      if (it >= kSliverRemovalFromCycle)
+      if (keepPoints || it >= kSliverRemovalFromCycle)
       {
         changes += removeSliverVertices(ctx, kSliverQuality);
       }
