@@ -92,8 +92,10 @@
         command="SetMaximumIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>
-          Cap on optimisation cycles; when a target is not met within it, a warning names the
-          target and where. Range [1, 100]; default 10.
+          Cap on optimisation cycles; the run stops earlier once a cycle changes fewer than
+          0.2% of the tets (after the third cycle, or the first when the input points are kept).
+          When a target is not met within it, a warning names the target and where.
+          Range [1, 100]; default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AllowLargeOutput" label="Allow Large Output"
