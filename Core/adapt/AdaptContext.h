@@ -53,10 +53,10 @@ public:
   std::vector<double> weight;
   double weightOf(int v) const { return static_cast<std::size_t>(v) < weight.size() ? weight[v] : 0.0; }
 
-  /// Cavities shrink by one offending tet per round, however many rounds that takes (else
-  /// after a few rounds by all of them at once): the lattice sets it, because a cavity
-  /// shrunk by many tets at once leaves its cells without their right angles.
-  bool shrinkCavitiesByOne = false;
+  /// Set while lattice nodes are inserted: their cavities shrink by one offending tet per
+  /// round for longer before removing all of them at once (CavityInsertion.cxx), because a
+  /// cavity shrunk by many tets at once leaves lattice cells without their right angles.
+  bool latticeCavities = false;
 
   /// Work-queue marks of the optimisation: mesh.changeClock when each sweep last collected
   /// its candidates (0: never, so the first sweep visits everything). A later sweep only

@@ -76,6 +76,12 @@ bool inMetricSphere(const AdaptContext& ctx, int t, const Vec3& p, double wp, co
 
 /// Shrink rounds that remove one offending tet each; later rounds remove all of them at once.
 constexpr int kSingleShrinkRounds = 8;
+/// The same for lattice nodes. Batch removal from the 8th round over-shrinks lattice cells
+/// (cube-linear h0=0.001 orthogonal, analytic metric: orthogonality median 16.6 -> 19.8 deg);
+/// one tet per round up to the 100-round limit took 28-65 s of placement through the CLI (the
+/// metric interpolated from the 10^3 box). From the 30th round: 5 s, and the CLI's second and
+/// third passes at 11.2 deg, 96.1% in band (one per round: 19.5 deg, 95.4%).
+constexpr int kLatticeSingleShrinkRounds = 30;
 
 InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
   std::vector<int>* newTets, double weight)
@@ -139,7 +145,7 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
   // rounds, then every offending tet of a round at once (the cavity kept connected to t0).
   // Cavities of thousands of flat tets (a coarse volume between a refined surface: cube-linear
   // from a 10^3 box through the CLI) took up to 100 rounds over the whole cavity each: 15-20 s
-  // of placement instead of 3. The lattice shrinks by one (AdaptContext::shrinkCavitiesByOne).
+  // of placement instead of 3. Lattice nodes (AdaptContext::latticeCavities) wait longer.
   std::vector<int> faceVerts, offending;
   for (int round = 0; round < 100; ++round)
   {
@@ -150,7 +156,7 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     }
     faceVerts.clear();
     offending.clear();
-    const bool batch = !ctx.shrinkCavitiesByOne && round >= kSingleShrinkRounds;
+    const bool batch = round >= (ctx.latticeCavities ? kLatticeSingleShrinkRounds : kSingleShrinkRounds);
     for (int t : cavity)
     {
       if (!batch && !offending.empty())

@@ -461,18 +461,18 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 
 std::size_t placeLattice(AdaptContext& ctx)
 {
-  struct ShrinkByOne
+  struct LatticeCavities
   {
     AdaptContext& ctx;
-    explicit ShrinkByOne(AdaptContext& c)
+    explicit LatticeCavities(AdaptContext& c)
       : ctx(c)
     {
-      ctx.shrinkCavitiesByOne = true;
+      ctx.latticeCavities = true;
     }
-    ~ShrinkByOne() { ctx.shrinkCavitiesByOne = false; }
-    ShrinkByOne(const ShrinkByOne&) = delete;
-    ShrinkByOne& operator=(const ShrinkByOne&) = delete;
-  } shrinkByOne(ctx);
+    ~LatticeCavities() { ctx.latticeCavities = false; }
+    LatticeCavities(const LatticeCavities&) = delete;
+    LatticeCavities& operator=(const LatticeCavities&) = delete;
+  } latticeCavities(ctx);
   MutableTetMesh& mesh = ctx.mesh;
   // One seed per connected component, so that each component grows one consistent lattice
   // (seeds at every boundary point would grow lattices at incommensurate offsets that

@@ -327,7 +327,7 @@ TEST(SliverRemoval, LeavesAGoodMeshAlone)
   f.expectValid();
 }
 
-TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidInBothShrinkModes)
+TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidWithBothShrinkRules)
 {
   for (bool byOne : { false, true })
   {
@@ -346,7 +346,7 @@ TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidInBothShrinkModes)
     {
       removeVertices(f.ctx, interior, 0.0, 1e300);
     }
-    f.ctx.shrinkCavitiesByOne = byOne;
+    f.ctx.latticeCavities = byOne;
     std::size_t inserted = 0;
     int start = f.mesh.vertexTet[0];
     for (int i = 1; i <= 5; ++i)
@@ -365,7 +365,7 @@ TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidInBothShrinkModes)
         }
       }
     }
-    EXPECT_GT(inserted, 100u) << "shrink by one: " << byOne;
+    EXPECT_GT(inserted, 100u) << "lattice shrink rule: " << byOne;
     f.expectValid();
     std::string why;
     EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
