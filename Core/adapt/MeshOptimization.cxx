@@ -1,5 +1,6 @@
 #include "adapt/MeshOptimization.h"
 
+#include "adapt/BoundarySlivers.h"
 #include "adapt/EdgeCollapse.h"
 #include "adapt/EdgeSet.h"
 #include "adapt/EdgeSplit.h"
@@ -158,6 +159,9 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     }
   }
   lap.to(ctx.stats.collapseSeconds);
+  // Boundary slivers the volume swaps cannot reach (BoundarySlivers.h), before the swaps so
+  // that they re-connect around the new surface edges.
+  changes += boundarySliverSweep(ctx, 0.1);
   for (int k = 0; k < 2; ++k)
   {
     changes += reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
