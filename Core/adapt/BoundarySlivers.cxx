@@ -21,8 +21,9 @@ bool isDomainBoundaryFace(const MutableTetMesh& mesh, int t, int i)
 /// when the surface barely moves, by either measure (within maxDeviation of the edges):
 ///  - the tet (a, b, r0, rk) between both pairs is thin: the distance between its edges ab and
 ///    r0 rk, 6 |V| / |ab x r0rk|, is small (a sliver next to a ridge: the pair is nearly flat);
-///  - the new edge's midpoint is as close to the input surface as the old edge's (a strongly
-///    curved patch, where every chord is off the surface);
+///  - the new edge's midpoint is as close to the input surface as the farthest edge midpoint
+///    of the old pair (a strongly curved patch, where every chord is off the surface: the
+///    flip keeps the local discretisation error);
 /// and no new face turns away from the old pair's summed normal.
 bool surfacePairSwappable(const AdaptContext& ctx, int a, int b, int r0, int rk, int tag, const BoundarySliverRules& rules)
 {
@@ -42,10 +43,13 @@ bool surfacePairSwappable(const AdaptContext& ctx, int a, int b, int r0, int rk,
   const double sixV = std::abs(eOld.dot((p0 - pa).cross(pk - pa)));
   if (!(sixV / cross <= rules.maxDeviation * shorter))
   {
-    const Vec3 mOld = 0.5 * (pa + pb), mNew = 0.5 * (p0 + pk);
-    const double dOld = (ctx.boundary.projectToSurface(mOld, tag) - mOld).norm();
-    const double dNew = (ctx.boundary.projectToSurface(mNew, tag) - mNew).norm();
-    if (!(dNew <= std::max(dOld, rules.maxDeviation * eNew.norm())))
+    auto offSurface = [&](const Vec3& x, const Vec3& y) {
+      const Vec3 m = 0.5 * (x + y);
+      return (ctx.boundary.projectToSurface(m, tag) - m).norm();
+    };
+    const double dOld = std::max({ offSurface(pa, pb), offSurface(pa, p0), offSurface(pb, p0),
+      offSurface(pa, pk), offSurface(pb, pk) });
+    if (!(offSurface(p0, pk) <= std::max(dOld, rules.maxDeviation * eNew.norm())))
     {
       return false;
     }
@@ -63,8 +67,8 @@ bool surfacePairSwappable(const AdaptContext& ctx, int a, int b, int r0, int rk,
   return true;
 }
 
-/// Tag of the boundary vertex pair's faces: -1 when (u, v) lies on a tagged face of the ball
-/// of u (checked for a peel: the new boundary edge (u, v) must not be one already).
+/// True when (u, v) is an edge of a tagged face (for a peel: the new boundary edge (u, v) must
+/// not be one already, else it would carry four boundary faces).
 bool onTaggedFace(MutableTetMesh& mesh, int u, int v, std::vector<int>& ballU)
 {
   mesh.ball(u, ballU);

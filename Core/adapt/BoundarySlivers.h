@@ -16,8 +16,8 @@
 /// only where the surface barely moves, by either measure (relative to maxDeviation):
 ///   d = 6 |V(T)| / |(b - a) x (rk - r0)| <= maxDeviation * min(|ab|, |r0 rk|)
 /// (T is thin: a sliver's pair is nearly flat), or the new edge's midpoint is no farther from
-/// the input surface than max(the old edge's midpoint, maxDeviation * |r0 rk|) (strongly curved
-/// patches, where every chord is off the surface). Pairs coplanar within 2 degrees are left to
+/// the input surface than max(the farthest edge midpoint of the old pair, maxDeviation *
+/// |r0 rk|) (strongly curved patches, where every chord is off the surface). Pairs coplanar within 2 degrees are left to
 /// swapBoundaryEdge (LocalReconnection.h).
 #pragma once
 
