@@ -8,6 +8,7 @@
 #include "adapt/Predicates.h"
 #include "adapt/SurfaceAdaptation.h"
 #include "adapt/VolumePlacement.h"
+#include "mesh/TetMesh.h"
 
 #include <algorithm>
 #include <chrono>
@@ -204,6 +205,34 @@ void extract(MutableTetMesh& mesh, AdaptResult& r)
     }
   }
 }
+/// Volume of the input's cells and the volume their boundary faces enclose (divergence
+/// theorem over the faces of one tet, outward). They agree for a mesh whose cells tile the
+/// domain; cells that overlap (a tangled mesh whose folded cells were re-oriented) cover part
+/// of it twice and make the first larger.
+std::array<double, 2> cellAndEnclosedVolume(const MutableTetMesh& mesh)
+{
+  double cells = 0.0, enclosed = 0.0;
+  // Fluxes about a point of the domain, not the coordinate origin: far-away coordinates would
+  // cancel digits away.
+  const Vec3 origin = mesh.points.empty() ? Vec3::Zero() : mesh.points.front();
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    const auto& v = mesh.tets[t];
+    const Vec3& o = mesh.points[v[0]];
+    cells += tetVolume(o, mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]);
+    for (int i = 0; i < 4; ++i)
+    {
+      if (mesh.neighbours[t][i] < 0)
+      {
+        const auto f = tetFace(v, i);
+        const Vec3& a = mesh.points[f[0]];
+        enclosed += (mesh.points[f[1]] - a).cross(mesh.points[f[2]] - a).dot(a - origin) / 6.0;
+      }
+    }
+  }
+  return { { cells, enclosed } };
+}
+
 /// Measures the input's conformity into the stats and applies options.inputPoints.
 bool decideInputPoints(AdaptContext& ctx)
 {
@@ -295,6 +324,19 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     if (!mesh.build(pts, tets, input.tetRegion))
     {
       result.message = "adaptMesh: the input is not a manifold tet mesh (a face is shared by 3+ tets)";
+      return result;
+    }
+    const auto [cellVolume, enclosedVolume] = cellAndEnclosedVolume(mesh);
+    // Round-off in both sums stays far below 1e-9 of the volume (1e-13 for 10^6 tets); the
+    // 12 folded corner cells of a cube mapped onto a ball overlap by 4e-7 of it.
+    if (!(std::abs(cellVolume - enclosedVolume) <= 1e-9 * std::abs(cellVolume)))
+    {
+      std::ostringstream o;
+      o.precision(8);
+      o << "adaptMesh: the input cells overlap (a tangled mesh: their volume " << cellVolume
+        << " exceeds the " << enclosedVolume
+        << " their boundary encloses; folded cells re-oriented are one cause). Untangle the input first";
+      result.message = o.str();
       return result;
     }
     stats.inputVertices = pts.size();

@@ -483,6 +483,40 @@ TEST(Adapt, RejectsInvertedInputWithAMessage)
   EXPECT_NE(r.message.find("tet 3"), std::string::npos) << r.message;
 }
 
+TEST(Adapt, RejectsATangledInputWhoseFoldedCellsWereReoriented)
+{
+  // The centre vertex of a 2^3 box pushed through a face of its ball folds that tet; swapping
+  // two of its vertices makes every tet positive, but the cells now overlap.
+  testmesh::Mesh box = testmesh::box(2, 2, 2);
+  const int centre = 13; // (0.5, 0.5, 0.5) in the box's x-fastest numbering
+  ASSERT_NEAR((box.points[centre] - Vec3(0.5, 0.5, 0.5)).norm(), 0.0, 1e-12);
+  box.points[centre] = Vec3(0.5, 0.5, 0.5) + Vec3(0.62, 0.21, 0.13);
+  std::size_t folded = 0;
+  for (auto& t : box.tets)
+  {
+    if (tetVolume(box.points[t[0]], box.points[t[1]], box.points[t[2]], box.points[t[3]]) < 0.0)
+    {
+      std::swap(t[0], t[1]);
+      ++folded;
+    }
+  }
+  ASSERT_GT(folded, 0u);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.2, 0.2);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &metric;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("overlap"), std::string::npos) << r.message;
+  // The untangled box is accepted.
+  const testmesh::Mesh clean = testmesh::box(2, 2, 2);
+  in.points = &clean.points;
+  in.tets = &clean.tets;
+  EXPECT_TRUE(adaptMesh(in, AdaptOptions(), np).ok);
+}
+
 TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
 {
   // A slab thinner than one metric unit, and a 1e5:1 anisotropic metric.
