@@ -1,5 +1,7 @@
 #include "adapt/BoundarySlivers.h"
 
+#include "adapt/LocalReconnection.h"
+
 #include "adapt/Predicates.h"
 
 #include <algorithm>
@@ -171,66 +173,6 @@ bool boundaryChain(MutableTetMesh& mesh, int& a, int& b, const std::vector<int>&
   return true;
 }
 
-/// Max-min triangulation of the open polygon ring[0..n-1] with apexes a, b (each triangle
-/// (i, k, j) gives tets (a, ri, rk, rj) and (b, ri, rj, rk)); fills `added` when its worst tet
-/// beats `floor`.
-bool bestChainTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
-  double floor, std::vector<NewTet>& added)
-{
-  const int n = static_cast<int>(ring.size());
-  if (n < 3 || n > 8)
-  {
-    return false;
-  }
-  double best[8][8];
-  int split[8][8];
-  for (int len = 1; len < n; ++len)
-  {
-    for (int i = 0; i + len < n; ++i)
-    {
-      const int j = i + len;
-      best[i][j] = len == 1 ? 1e300 : -1.0;
-      split[i][j] = -1;
-      for (int k = i + 1; k < j; ++k)
-      {
-        const double sub = std::min(best[i][k], best[k][j]);
-        if (sub <= std::max(best[i][j], floor))
-        {
-          continue;
-        }
-        const double q = std::min({ sub, ctx.quality({ { a, ring[i], ring[k], ring[j] } }),
-          ctx.quality({ { b, ring[i], ring[j], ring[k] } }) });
-        if (q > best[i][j])
-        {
-          best[i][j] = q;
-          split[i][j] = k;
-        }
-      }
-    }
-  }
-  if (!(best[0][n - 1] > floor) || split[0][n - 1] < 0)
-  {
-    return false;
-  }
-  added.clear();
-  std::vector<std::array<int, 2>> stack{ { { 0, n - 1 } } };
-  while (!stack.empty())
-  {
-    const auto [i, j] = stack.back();
-    stack.pop_back();
-    if (j - i < 2)
-    {
-      continue;
-    }
-    const int k = split[i][j];
-    added.push_back({ { { a, ring[i], ring[k], ring[j] } }, region });
-    added.push_back({ { { b, ring[i], ring[j], ring[k] } }, region });
-    stack.push_back({ { i, k } });
-    stack.push_back({ { k, j } });
-  }
-  return true;
-}
-
 /// Faces (a, b, r0) and (a, rk, b) coplanar within 2 degrees: swapBoundaryEdge's case (left
 /// to it: doing these here too changed the box benchmarks' outcome for the worse, cube-linear
 /// standard min Q 0.60 -> 0.53). A degenerate face has no normal and is not coplanar.
@@ -278,7 +220,7 @@ bool flipBoundaryEdge(AdaptContext& ctx, int a, int b, const BoundarySliverRules
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
   std::vector<NewTet> added;
-  if (!bestChainTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin * (1.0 + rules.minGain), added))
+  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, rules.minGain, added))
   {
     return false;
   }

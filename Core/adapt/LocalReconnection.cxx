@@ -112,12 +112,16 @@ bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& she
   }
   return false;
 }
-/// Best triangulation (max-min quality of the two tets on each triangle) of the polygon
-/// ring[0..n-1] for apexes a and b; fills `added` when it beats oldMin * (1 + minGain).
+} // namespace
+
 bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
   double oldMin, double minGain, std::vector<NewTet>& added)
 {
   const int n = static_cast<int>(ring.size());
+  if (n < 3 || n > 8)
+  {
+    return false;
+  }
   // Only triangulations whose every tet beats `floor` can be accepted, so sub-polygons and
   // triangles at or below it need no exact value: they are pruned (the accepted result is the
   // same). The programme runs on Q^3, which orders tets like Q without a cube root.
@@ -185,7 +189,6 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
   }
   return true;
 }
-} // namespace
 
 namespace
 {

@@ -18,6 +18,12 @@
 namespace metricalign
 {
 
+/// Best triangulation (max-min quality of the two tets on each triangle (i, k, j): (a, ri, rk,
+/// rj) and (b, ri, rj, rk)) of the polygon ring[0..n-1], n <= 8, closed or open, for apexes a
+/// and b; fills `added` (region `region`) when its worst tet beats oldMin * (1 + minGain).
+bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
+  double oldMin, double minGain, std::vector<NewTet>& added);
+
 /// Tries to remove edge (a, b) by an edge swap; true if done.
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 

@@ -13,34 +13,42 @@
 namespace metricalign
 {
 
-std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength)
+namespace
+{
+/// Collapses v onto its nearest neighbour (metric length) that allows it; true on success.
+bool collapseOntoNearest(AdaptContext& ctx, int v, double minQuality, double maxLength)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  std::vector<int> ballV, nbrs;
+  mesh.ball(v, ballV);
+  mesh.neighboursFromBall(v, ballV, nbrs);
+  std::vector<std::pair<double, int>> order;
+  for (int n : nbrs)
+  {
+    order.push_back({ ctx.edgeLength(v, n), n });
+  }
+  std::sort(order.begin(), order.end());
+  for (const auto& [l, n] : order)
+  {
+    (void)l;
+    if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+} // namespace
+
+std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength)
+{
   std::size_t removed = 0;
-  std::vector<int> nbrs, ballV;
   for (int v : vertices)
   {
     ctx.poll();
-    if (mesh.vertexTet[v] < 0)
+    if (ctx.mesh.vertexTet[v] >= 0 && collapseOntoNearest(ctx, v, minQuality, maxLength))
     {
-      continue;
-    }
-    mesh.ball(v, ballV);
-    mesh.neighboursFromBall(v, ballV, nbrs);
-    std::vector<std::pair<double, int>> order;
-    for (int n : nbrs)
-    {
-      order.push_back({ ctx.edgeLength(v, n), n });
-    }
-    std::sort(order.begin(), order.end());
-    for (const auto& [l, n] : order)
-    {
-      (void)l;
-      if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV))
-      {
-        ++removed;
-        break;
-      }
+      ++removed;
     }
   }
   return removed;
@@ -99,7 +107,6 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
   }
   std::sort(slivers.begin(), slivers.end());
   std::size_t removed = 0;
-  std::vector<int> ballV, nbrs;
   for (const auto& [q, t] : slivers)
   {
     ctx.poll();
@@ -107,35 +114,17 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
     {
       continue; // already repaired by a neighbour's removal
     }
-    bool done = false;
-    for (int i = 0; i < 4 && !done; ++i)
+    // Any edge length: the splits refill what the removal leaves long, whereas no length-
+    // bounded operation can leave a cluster of flat tets (a sheet of nearly coplanar points).
+    for (int i = 0; i < 4; ++i)
     {
       const int v = mesh.tets[t][i];
-      if (mesh.kind[v] != VertexKind::Interior)
+      if (mesh.kind[v] == VertexKind::Interior && collapseOntoNearest(ctx, v, 2.0 * q, 1e300))
       {
-        continue;
-      }
-      mesh.ball(v, ballV);
-      mesh.neighboursFromBall(v, ballV, nbrs);
-      std::vector<std::pair<double, int>> order;
-      for (int n : nbrs)
-      {
-        order.push_back({ ctx.edgeLength(v, n), n });
-      }
-      std::sort(order.begin(), order.end());
-      for (const auto& [l, n] : order)
-      {
-        (void)l;
-        // Any edge length: the splits refill what the removal leaves long, whereas no length-
-        // bounded operation can leave a cluster of flat tets (a sheet of nearly coplanar points).
-        if (collapseEdge(ctx, v, n, 2.0 * q, 1e300, ballV))
-        {
-          done = true;
-          break;
-        }
+        ++removed;
+        break;
       }
     }
-    removed += done ? 1 : 0;
   }
   return removed;
 }

@@ -201,8 +201,10 @@ case("touching boxes with copied shared points", copies, warning=["coincide", "m
      reference=C.Reference(merged, 2.0))
 
 # A tet mesh whose points are all on its surface (Delaunay3D of a faceted sphere, the usual
-# way to get one in ParaView): the orthogonal lattice has no room to grow from a seed against
-# the surface, so the front fills the volume (said in the summary); no near-flat tet is left.
+# way to get one in ParaView): its tets are flat slabs across the sphere. The lattice grows
+# through them (its cavities shrink by all offending tets at once after 30 rounds) or, when it
+# cannot, the front fills the volume; either way the summary says which, the volume is filled
+# to the predicted count and no near-flat tet is left.
 from vtkmodules.vtkFiltersCore import vtkDelaunay3D
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 sphere = vtkSphereSource()
@@ -229,8 +231,11 @@ if not bad:
     adapt = C.summary(run.mesh)
     if abs(volume - ball_volume) > 0.01 * ball_volume:
         bad.append("sphere: volume %.6f, the input's %.6f" % (volume, ball_volume))
-    if adapt.get("placement_used") != "standard":
-        bad.append("sphere: expected the front to fill in, placement_used = %r" % adapt.get("placement_used"))
+    if adapt.get("placement_used") not in ("orthogonal", "standard"):
+        bad.append("sphere: placement_used = %r, expected orthogonal or standard" % adapt.get("placement_used"))
+    if not run.mesh.GetNumberOfCells() >= 0.5 * adapt.get("predicted_tets", 0.0):
+        bad.append("sphere: %d tets for %.0f predicted: the volume was not filled" % (
+            run.mesh.GetNumberOfCells(), adapt.get("predicted_tets", 0.0)))
     if not adapt.get("quality_min", 0.0) > 0.05:
         bad.append("sphere: minimum quality %r, a near-flat tet is left" % adapt.get("quality_min"))
 print("%-42s %6.2fs %7d tets  %s" % ("Delaunay3D sphere (all points on surface)", run.seconds,
