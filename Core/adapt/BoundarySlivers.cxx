@@ -214,24 +214,7 @@ bool flipBoundaryEdge(AdaptContext& ctx, int a, int b, const BoundarySliverRules
   {
     return false; // the new boundary edge would duplicate an edge
   }
-  double oldMin = 1e300;
-  for (int t : shell)
-  {
-    oldMin = std::min(oldMin, ctx.tetQuality(t));
-  }
-  std::vector<NewTet> added;
-  if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, rules.minGain, added))
-  {
-    return false;
-  }
-  const std::array<int, 3> fa = sortedKey(a, r0, rk), fb = sortedKey(b, r0, rk);
-  auto tagOf = [&](const std::array<int, 3>& key) { return key == fa || key == fb ? tag : -1; };
-  if (!mesh.replace(shell, added, tagOf, true))
-  {
-    return false;
-  }
-  ++ctx.stats.swapped;
-  return true;
+  return replaceOpenShell(ctx, a, b, shell, ring, tag, rules.minGain);
 }
 
 bool peelBoundaryTet(AdaptContext& ctx, int t, const BoundarySliverRules& rules)

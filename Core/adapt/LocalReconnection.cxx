@@ -454,6 +454,14 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
   {
     return false;
   }
+  return replaceOpenShell(ctx, a, b, shell, ring, tag, minGain, limits);
+}
+} // namespace
+
+bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell, const std::vector<int>& ring,
+  int tag, double minGain, const EdgeLengthLimits& limits)
+{
+  MutableTetMesh& mesh = ctx.mesh;
   double oldMin = 1e300;
   for (int t : shell)
   {
@@ -465,6 +473,7 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
   {
     return false;
   }
+  const int r0 = ring.front(), rk = ring.back();
   const std::array<int, 3> fa = sortedKey(a, r0, rk), fb = sortedKey(b, r0, rk);
   auto tagOf = [&](const std::array<int, 3>& key) { return key == fa || key == fb ? tag : -1; };
   if (!mesh.replace(shell, added, tagOf, true))
@@ -474,7 +483,6 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
   ++ctx.stats.swapped;
   return true;
 }
-} // namespace
 
 bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
 {

@@ -24,6 +24,13 @@ namespace metricalign
 bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
   double oldMin, double minGain, std::vector<NewTet>& added);
 
+/// Replaces the open shell of boundary edge (a, b) - ring r0..rk between its two boundary faces
+/// of tag `tag` - by the best triangulation of the ring when it beats the shell's worst quality
+/// by `minGain` and its new edges are within `limits`; the new boundary faces (a, r0, rk) and
+/// (b, r0, rk) carry `tag`. The caller has checked that the geometry allows the new edge r0-rk.
+bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell, const std::vector<int>& ring,
+  int tag, double minGain, const EdgeLengthLimits& limits = EdgeLengthLimits{});
+
 /// Tries to remove edge (a, b) by an edge swap; true if done.
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 
