@@ -295,6 +295,35 @@ void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
   buildGrid();
 }
 
+void BoundaryModel::renumberVertices(const std::vector<int>& newVertexId)
+{
+  auto renumberEdges = [&](std::unordered_set<std::uint64_t>& edges) {
+    std::unordered_set<std::uint64_t> out;
+    out.reserve(edges.size());
+    for (std::uint64_t key : edges)
+    {
+      const int a = newVertexId[static_cast<std::size_t>(key >> 32)];
+      const int b = newVertexId[static_cast<std::size_t>(key & 0xffffffffu)];
+      if (a >= 0 && b >= 0)
+      {
+        out.insert(edgeKey(a, b));
+      }
+    }
+    edges.swap(out);
+  };
+  renumberEdges(ridgeEdges);
+  renumberEdges(nonManifoldEdges);
+  std::vector<int> kept;
+  for (int c : corners)
+  {
+    if (newVertexId[c] >= 0)
+    {
+      kept.push_back(newVertexId[c]);
+    }
+  }
+  corners.swap(kept);
+}
+
 void BoundaryModel::buildGrid()
 {
   const std::size_t n = tris.size() + segs.size();

@@ -57,6 +57,9 @@ public:
   void addNonManifoldEdge(int a, int b) { nonManifoldEdges.insert(edgeKey(a, b)); }
   void removeNonManifoldEdge(int a, int b) { nonManifoldEdges.erase(edgeKey(a, b)); }
 
+  /// Follows MutableTetMesh::renumber: vertex v becomes newVertexId[v].
+  void renumberVertices(const std::vector<int>& newVertexId);
+
   std::size_t ridgeEdgeCount() const { return ridgeEdges.size(); }
   std::size_t cornerCount() const { return corners.size(); }
   const std::vector<int>& cornerVertices() const { return corners; }

@@ -6,6 +6,7 @@
 #include "adapt/MeshOptimization.h"
 #include "adapt/MutableTetMesh.h"
 #include "adapt/Predicates.h"
+#include "adapt/SpatialOrder.h"
 #include "adapt/SurfaceAdaptation.h"
 #include "adapt/VolumePlacement.h"
 #include "mesh/TetMesh.h"
@@ -66,6 +67,10 @@ private:
 /// re-placed mesh would take vertices the lattice needs (its transient slivers are repaired by
 /// the swaps); a kept input's slivers are persistent by definition, so there it runs at once.
 constexpr double kSliverQuality = 0.05;
+/// Meshes from this size on are renumbered along a space-filling curve before optimisation
+/// (SpatialOrder.h). Uniform h = 0.02 from the 10^3 box (1.13M tets): optimisation 55 -> 40 s,
+/// total 67 -> 51 CPU-s; at 0.34M tets no gain.
+constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
 
 std::string where(const Vec3& p)
@@ -411,6 +416,7 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     ctx.inputVertexCount = 0;
 
     timer.begin("optimisation", 0.6);
+    reorderSpatially(ctx, kSpatialOrderMinTets);
     const OptimizationBands bands = optimizationBandsFor(stats, options);
     for (int it = 0; it < options.maxIterations; ++it)
     {

@@ -512,4 +512,67 @@ void MutableTetMesh::commit(
   }
 }
 
+void MutableTetMesh::renumber(const std::vector<int>& newVertexId, const std::vector<int>& tetOrder)
+{
+  std::size_t nv = 0;
+  for (int id : newVertexId)
+  {
+    nv = std::max(nv, static_cast<std::size_t>(id + 1));
+  }
+  std::vector<int> newTetId(tets.size(), -1);
+  for (std::size_t i = 0; i < tetOrder.size(); ++i)
+  {
+    newTetId[tetOrder[i]] = static_cast<int>(i);
+  }
+  auto permuteVertices = [&](auto& values) {
+    std::remove_reference_t<decltype(values)> out(nv);
+    for (std::size_t v = 0; v < newVertexId.size(); ++v)
+    {
+      if (newVertexId[v] >= 0)
+      {
+        out[newVertexId[v]] = values[v];
+      }
+    }
+    values.swap(out);
+  };
+  permuteVertices(points);
+  permuteVertices(metrics);
+  permuteVertices(sqrtDet);
+  permuteVertices(kind);
+  permuteVertices(vertexChange);
+  permuteVertices(vertexTet);
+  for (int& t : vertexTet)
+  {
+    t = newTetId[t];
+  }
+  auto permuteTets = [&](auto& values) {
+    std::remove_reference_t<decltype(values)> out(tetOrder.size());
+    for (std::size_t i = 0; i < tetOrder.size(); ++i)
+    {
+      out[i] = values[tetOrder[i]];
+    }
+    values.swap(out);
+  };
+  permuteTets(tets);
+  permuteTets(neighbours);
+  permuteTets(faceTag);
+  permuteTets(region);
+  permuteTets(qualityCache);
+  permuteTets(tetChange);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      tets[t][i] = newVertexId[tets[t][i]];
+      if (neighbours[t][i] >= 0)
+      {
+        neighbours[t][i] = newTetId[neighbours[t][i]];
+      }
+    }
+  }
+  tetStamp.assign(tets.size(), 0);
+  vertexMark.assign(nv, 0);
+  freeTets.clear();
+}
+
 } // namespace metricalign

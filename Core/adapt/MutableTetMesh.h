@@ -112,6 +112,11 @@ public:
     return replace(removed, added, [](const std::array<int, 3>&) { return -1; });
   }
 
+  /// Renumbers the mesh: live vertex v becomes newVertexId[v] (-1 for removed vertices, ids
+  /// 0..n-1 for the live ones) and tet tetOrder[i] becomes tet i (tetOrder lists every live tet
+  /// once). Removed vertices and tet slots are dropped; change clocks and caches move along.
+  void renumber(const std::vector<int>& newVertexId, const std::vector<int>& tetOrder);
+
   /// Full consistency check (adjacency symmetric and matching, boundary faces tagged,
   /// vertexTet valid). For tests and debugging: O(n). `why` receives the first problem.
   bool checkConsistency(std::string* why) const;

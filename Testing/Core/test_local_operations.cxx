@@ -9,6 +9,7 @@
 #include "adapt/LocalReconnection.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/Smoothing.h"
+#include "adapt/SpatialOrder.h"
 #include "metric/AnalyticMetric.h"
 
 #include <gtest/gtest.h>
@@ -370,4 +371,40 @@ TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidWithBothShrinkRules
     std::string why;
     EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
   }
+}
+
+TEST(SpatialOrder, RenumberingKeepsTheMeshItsBoundaryAndItsQuality)
+{
+  BoxFixture f;
+  const std::size_t tets = f.mesh.liveTetCount();
+  const std::size_t ridges = f.boundary.ridgeEdgeCount();
+  const std::size_t corners = f.boundary.cornerCount();
+  double qualitySum = 0.0;
+  for (std::size_t t = 0; t < f.mesh.tets.size(); ++t)
+  {
+    qualitySum += f.mesh.alive(static_cast<int>(t)) ? f.ctx.tetQuality(t) : 0.0;
+  }
+  EXPECT_FALSE(reorderSpatially(f.ctx, tets + 1)); // below the size: untouched
+  const std::vector<std::array<int, 4>> before = f.mesh.tets;
+  ASSERT_TRUE(reorderSpatially(f.ctx, 0));
+  EXPECT_NE(f.mesh.tets, before); // the box's numbering is not Morton order
+  EXPECT_EQ(f.mesh.liveTetCount(), tets);
+  EXPECT_EQ(f.boundary.ridgeEdgeCount(), ridges);
+  EXPECT_EQ(f.boundary.cornerCount(), corners);
+  std::string why;
+  EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
+  double after = 0.0;
+  for (std::size_t t = 0; t < f.mesh.tets.size(); ++t)
+  {
+    after += f.ctx.tetQuality(t);
+  }
+  EXPECT_NEAR(after, qualitySum, 1e-9 * qualitySum);
+  f.expectValid();
+  // The renumbered mesh still adapts: a removal and an insertion keep it consistent.
+  const auto edge = f.interiorEdge();
+  EXPECT_TRUE(collapseEdge(f.ctx, edge[0], edge[1], 0.0, 1e300));
+  int pv = -1;
+  EXPECT_EQ(insertPoint(f.ctx, Vec3(0.41, 0.43, 0.47), f.mesh.vertexTet[edge[1]], 0.1, &pv), InsertStatus::Inserted);
+  EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
+  f.expectValid();
 }
