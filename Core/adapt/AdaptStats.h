@@ -19,10 +19,13 @@ struct AdaptStats
   std::size_t inputTets = 0;
   std::size_t vertices = 0;
   std::size_t tets = 0;
-  std::size_t inserted = 0;        ///< volume points inserted by placement
+  std::size_t inserted = 0; ///< volume points inserted by placement
   /// The placement that filled the volume: the requested one, or "standard" after an
   /// orthogonal lattice that could not grow (see VolumePlacement.h).
   std::string placementUsed;
+  /// The orthogonal placement grew the point-local flood (a principal frame that turns over
+  /// the seed's sheet, LatticePlacement.h), not the straight lattice.
+  bool pointLocalFlood = false;
   /// The input's interior points were kept and adapted in place (no placement ran); then
   /// placementUsed is "input". Input conformity as measured before adapting (InputConformity.h;
   /// inputAligned -1 when not measured).

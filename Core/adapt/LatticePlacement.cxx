@@ -25,8 +25,33 @@ OptimizationBands latticeOptimizationBands()
   return bands;
 }
 
+OptimizationBands floodOptimizationBands()
+{
+  // Halfway bands, measured against the lattice's on curved and solution-derived metrics
+  // (with the flood's 0.8-step clearance): polar-1 h0=0.001 third pass 84.8 -> 87.1% in band,
+  // mean Q 0.632 -> 0.659, aligned 24.2 -> 24.0%; a Hessian metric on a twisted box 80.4 ->
+  // 85.0%, 92k -> 64.5k tets for 51k predicted, longest edge 6.7 -> 3.9. The standard bands
+  // (with mean-driven smoothing) reach 93% there but lose the alignment (9.8 -> 5.4%).
+  const OptimizationBands lattice = latticeOptimizationBands();
+  const OptimizationBands standard;
+  auto halfway = [](double a, double b) { return 0.5 * (a + b); };
+  OptimizationBands bands = lattice;
+  bands.splitAbove = halfway(lattice.splitAbove, standard.splitAbove);
+  bands.collapseBelow = halfway(lattice.collapseBelow, standard.collapseBelow);
+  bands.maxCollapsedLength = halfway(lattice.maxCollapsedLength, standard.maxCollapsedLength);
+  bands.swapBelow = halfway(lattice.swapBelow, standard.swapBelow);
+  return bands;
+}
+
 namespace
 {
+/// Clearance of the point-local flood, in steps: candidates nearer an existing point are
+/// refused. Wider than the front's (minPointDistance, 0.7): where fronts with different
+/// carried frames meet, points 0.56-0.64 steps apart over-filled by 1.8x (Hessian metric on a
+/// twisted box: 92k tets for 51k predicted; 75k with 0.8), and the collapses that thinned
+/// them left edges of 6.7.
+constexpr double kFloodClearanceSteps = 0.8;
+
 /// Eigenvalue ratio under which two principal sizes count as one eigenspace when walking.
 constexpr double kWalkTieRatio = 1.05;
 /// Coarsest level of the multi-level insertion order: nodes whose lattice indices are all
@@ -124,7 +149,8 @@ double boundaryClearance(const MutableTetMesh& mesh, const Vec3& p, const Metric
     return best;
   }
   const Mat3 Minv = m.matrix().inverse();
-  std::array<int, 5> near{ { t, mesh.neighbours[t][0], mesh.neighbours[t][1], mesh.neighbours[t][2], mesh.neighbours[t][3] } };
+  std::array<int, 5> near{ { t, mesh.neighbours[t][0], mesh.neighbours[t][1], mesh.neighbours[t][2],
+    mesh.neighbours[t][3] } };
   for (int u : near)
   {
     if (u < 0 || !mesh.alive(u))
@@ -153,10 +179,12 @@ double boundaryClearance(const MutableTetMesh& mesh, const Vec3& p, const Metric
 /// One step of `spacing` metric units along the integral curve of the principal direction
 /// nearest node.e[axis] (midpoint rule, so rows follow curved layers to second order); the
 /// other directions are carried to the new point. False when the step leaves the domain.
-bool curveStep(AdaptContext& ctx, const LatticeNode& from, int start, int axis, double sign, double spacing, LatticeNode& to)
+bool curveStep(AdaptContext& ctx, const LatticeNode& from, int start, int axis, double sign,
+  double spacing, LatticeNode& to)
 {
   double h1 = 0.0;
-  const Vec3 d1 = principalDirectionNear(ctx.metricAt(from.p), sign * from.e[axis], kWalkTieRatio, h1);
+  const Vec3 d1 =
+    principalDirectionNear(ctx.metricAt(from.p), sign * from.e[axis], kWalkTieRatio, h1);
   const Vec3 mid = from.p + 0.5 * spacing * h1 * d1;
   double h2 = 0.0;
   const Metric mm = ctx.metricAt(mid);
@@ -261,7 +289,8 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
     }
     // Densest first, ties by tet id: deterministic.
     const std::size_t k = std::min(kSeedCandidates, byDensity.size());
-    std::partial_sort(byDensity.begin(), byDensity.begin() + static_cast<std::ptrdiff_t>(k), byDensity.end());
+    std::partial_sort(
+      byDensity.begin(), byDensity.begin() + static_cast<std::ptrdiff_t>(k), byDensity.end());
     int best = byDensity.front().second;
     for (std::size_t i = 0; i < k; ++i)
     {
@@ -300,7 +329,8 @@ std::array<Vec3, 3>& floodFrameOf(AdaptContext& ctx, FloodFrames& frames, int v)
 /// axes wherever two sizes are (nearly) tied (polar-1's tangential and axial sizes are
 /// equal): the flood then over-filled and lost the lattice's right angles.
 template <class TryCandidate>
-void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, FloodFrames& frames, TryCandidate tryCandidate)
+void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, FloodFrames& frames,
+  TryCandidate tryCandidate)
 {
   MutableTetMesh& mesh = ctx.mesh;
   while (!front.empty() && mesh.points.size() < ctx.maxVertices)
@@ -346,11 +376,12 @@ void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, FloodF
 /// to the optimisation's splits like smaller gaps. Tets are scanned in index order
 /// (deterministic). Returns the number of seeds inserted.
 template <class Flood>
-std::size_t reseedUnreached(
-  AdaptContext& ctx, double heavy, std::vector<signed char>& parity, std::deque<int>& front, Flood flood)
+std::size_t reseedUnreached(AdaptContext& ctx, double heavy, std::vector<signed char>& parity,
+  std::deque<int>& front, Flood flood)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  auto onLattice = [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
+  auto onLattice = [&](int v)
+  { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
   std::size_t inserted = 0;
   for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
   {
@@ -420,8 +451,9 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
       front.push_back(pv);
     }
   }
+  ctx.stats.pointLocalFlood = true;
   const double s = ctx.options.orthogonalSpacing;
-  const double minDist = ctx.options.minPointDistance * s;
+  const double minDist = std::max(ctx.options.minPointDistance, kFloodClearanceSteps) * s;
   // Lattice parity: points an even number of steps from their seed are "heavy".
   const double heavy = ctx.options.orthogonalWeight * s * s;
   std::vector<signed char> parity(mesh.points.size(), -1);
@@ -434,23 +466,27 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
   }
   std::size_t inserted = 0;
   FloodFrames frames;
-  auto flood = [&]() {
-    floodFrom(ctx, front, s, frames, [&](int v, const LatticeNode& node) {
-      int pv = -1;
-      const int par = parity[v] == 0 ? 1 : 0;
-      const int start = node.tet >= 0 && mesh.alive(node.tet) ? node.tet : mesh.vertexTet[v];
-      const InsertStatus st = insertPoint(ctx, node.p, start, minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
-      countInsertStatus(ctx.stats, st);
-      if (st == InsertStatus::Inserted)
+  auto flood = [&]()
+  {
+    floodFrom(ctx, front, s, frames,
+      [&](int v, const LatticeNode& node)
       {
-        ++inserted;
-        parity.resize(mesh.points.size(), -1);
-        parity[pv] = static_cast<signed char>(par);
-        front.push_back(pv);
-        return pv;
-      }
-      return -1;
-    });
+        int pv = -1;
+        const int par = parity[v] == 0 ? 1 : 0;
+        const int start = node.tet >= 0 && mesh.alive(node.tet) ? node.tet : mesh.vertexTet[v];
+        const InsertStatus st =
+          insertPoint(ctx, node.p, start, minDist, &pv, nullptr, par == 0 ? heavy : 0.0);
+        countInsertStatus(ctx.stats, st);
+        if (st == InsertStatus::Inserted)
+        {
+          ++inserted;
+          parity.resize(mesh.points.size(), -1);
+          parity[pv] = static_cast<signed char>(par);
+          front.push_back(pv);
+          return pv;
+        }
+        return -1;
+      });
   };
   flood();
   inserted += reseedUnreached(ctx, heavy, parity, front, flood);
@@ -487,7 +523,8 @@ std::size_t placeLattice(AdaptContext& ctx)
   std::vector<signed char> parity;
   std::size_t inserted = 0;
   int lastTet = -1;
-  auto liveStart = [&](const LatticeNode& n) {
+  auto liveStart = [&](const LatticeNode& n)
+  {
     if (n.tet >= 0 && n.tet < static_cast<int>(mesh.tets.size()) && mesh.alive(n.tet))
     {
       return n.tet;
@@ -498,7 +535,8 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
     return lastTet;
   };
-  auto tryInsert = [&](LatticeNode& n) {
+  auto tryInsert = [&](LatticeNode& n)
+  {
     ctx.poll();
     int pv = -1;
     const double w = n.parity == 0 ? heavy : 0.0;
@@ -515,7 +553,8 @@ std::size_t placeLattice(AdaptContext& ctx)
       for (int a = 0; a < 3; ++a)
       {
         const double q = n.e[a].dot(m.matrix() * n.e[a]);
-        nudge += (k == 0 ? 1.0 : -1.0) * 0.01 * s * mix[a] / std::sqrt(std::max(q, 1e-300)) * n.e[a];
+        nudge +=
+          (k == 0 ? 1.0 : -1.0) * 0.01 * s * mix[a] / std::sqrt(std::max(q, 1e-300)) * n.e[a];
       }
       st = insertPoint(ctx, n.p + nudge, liveStart(n), minDist, &pv, nullptr, w);
     }
@@ -531,7 +570,8 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
     return st;
   };
-  auto removeTransients = [&]() {
+  auto removeTransients = [&]()
+  {
     for (int round = 0; round < 3; ++round)
     {
       std::vector<int> coarse;
@@ -554,7 +594,8 @@ std::size_t placeLattice(AdaptContext& ctx)
   // drift against each other and the dense direction is followed exactly. The nodes are
   // inserted in order of lattice distance from the seed (a growing 3-D block: a flat sheet
   // of points alone is a degenerate Delaunay configuration), each from its parent's tet.
-  auto planLattice = [&](int seedTet) {
+  auto planLattice = [&](int seedTet)
+  {
     LatticePlan plan;
     LatticeNode seed;
     seed.tet = lastTet = seedTet;
@@ -564,7 +605,8 @@ std::size_t placeLattice(AdaptContext& ctx)
       seed.p += 0.25 * mesh.points[v];
     }
     seed.e = seedFrame(ctx.metricAt(seed.p));
-    const std::size_t cap = ctx.maxVertices > mesh.points.size() ? ctx.maxVertices - mesh.points.size() : 0;
+    const std::size_t cap =
+      ctx.maxVertices > mesh.points.size() ? ctx.maxVertices - mesh.points.size() : 0;
     std::vector<LatticeNode>& nodes = plan.nodes;
     std::vector<int>& parent = plan.parent;
     std::vector<int>& steps = plan.steps;
@@ -574,12 +616,14 @@ std::size_t placeLattice(AdaptContext& ctx)
     steps.push_back(0);
     index.push_back({ { 0, 0, 0 } });
     // Walks from node `from` along +-axis, appending the nodes reached.
-    auto walk = [&](int from, int axis) {
+    auto walk = [&](int from, int axis)
+    {
       for (double sign : { 1.0, -1.0 })
       {
         int cur = from;
         LatticeNode next;
-        while (nodes.size() < cap && curveStep(ctx, nodes[cur], nodes[cur].tet, axis, sign, s, next))
+        while (
+          nodes.size() < cap && curveStep(ctx, nodes[cur], nodes[cur].tet, axis, sign, s, next))
         {
           nodes.push_back(next);
           parent.push_back(cur);
@@ -621,19 +665,23 @@ std::size_t placeLattice(AdaptContext& ctx)
     // seed): every cavity then stays local. Inserted in plain lattice-distance order, a highly
     // anisotropic lattice leaves Kuhn-split and cross-cell tets (at 20:1, 35% right-corner
     // interior tets instead of 66%).
-    std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
-      const int cx = coarseness(index[x]), cy = coarseness(index[y]);
-      return cx != cy ? cx < cy : steps[x] < steps[y];
-    });
+    std::stable_sort(order.begin(), order.end(),
+      [&](int x, int y)
+      {
+        const int cx = coarseness(index[x]), cy = coarseness(index[y]);
+        return cx != cy ? cx < cy : steps[x] < steps[y];
+      });
     return plan;
   };
-  auto insertPlan = [&](LatticePlan& plan) {
+  auto insertPlan = [&](LatticePlan& plan)
+  {
     std::vector<LatticeNode>& nodes = plan.nodes;
     const std::vector<int>& parent = plan.parent;
     const std::vector<std::array<int, 3>>& index = plan.index;
     const std::vector<int>& order = plan.order;
     std::vector<int> failed;
-    auto insertNode = [&](int n, bool jitter) {
+    auto insertNode = [&](int n, bool jitter)
+    {
       LatticeNode& node = nodes[n];
       const int up = parent[n];
       if (up >= 0 && nodes[up].vertex >= 0 && mesh.vertexTet[nodes[up].vertex] >= 0)
@@ -646,7 +694,8 @@ std::size_t placeLattice(AdaptContext& ctx)
       for (int a = 0; a < 3 && jitter; ++a)
       {
         const double q = node.e[a].dot(m.matrix() * node.e[a]);
-        node.p += kJitter * s * latticeHash(index[n], a) / std::sqrt(std::max(q, 1e-300)) * node.e[a];
+        node.p +=
+          kJitter * s * latticeHash(index[n], a) / std::sqrt(std::max(q, 1e-300)) * node.e[a];
       }
       // A node closer to the boundary than half a step would only make flat tets against it
       // (the boundary surface is not on the lattice).
@@ -707,16 +756,19 @@ std::size_t placeLattice(AdaptContext& ctx)
   }
   // Re-seed where the lattice did not reach: the point-local flood from there.
   FloodFrames frames;
-  auto flood = [&]() {
-    floodFrom(ctx, front, ctx.options.orthogonalSpacing, frames, [&](int v, const LatticeNode& step) {
-      LatticeNode node = step;
-      if (node.tet < 0 || !mesh.alive(node.tet))
+  auto flood = [&]()
+  {
+    floodFrom(ctx, front, ctx.options.orthogonalSpacing, frames,
+      [&](int v, const LatticeNode& step)
       {
-        node.tet = mesh.vertexTet[v];
-      }
-      node.parity = parity[v] == 0 ? 1 : 0;
-      return tryInsert(node) == InsertStatus::Inserted ? node.vertex : -1;
-    });
+        LatticeNode node = step;
+        if (node.tet < 0 || !mesh.alive(node.tet))
+        {
+          node.tet = mesh.vertexTet[v];
+        }
+        node.parity = parity[v] == 0 ? 1 : 0;
+        return tryInsert(node) == InsertStatus::Inserted ? node.vertex : -1;
+      });
   };
   front.clear();
   inserted += reseedUnreached(ctx, heavy, parity, front, flood);

@@ -32,4 +32,9 @@ std::size_t placeLattice(AdaptContext& ctx);
 /// Optimisation bands that keep the lattice (repair only what leaves [0.4, 2.5] or is poor).
 OptimizationBands latticeOptimizationBands();
 
+/// Optimisation bands for the point-local flood: halfway between the lattice's and the
+/// standard ones (its right angles hold only locally, so the lattice's wide bands kept more
+/// misfit than structure), still without mean-driven smoothing.
+OptimizationBands floodOptimizationBands();
+
 } // namespace metricalign

@@ -49,14 +49,23 @@ bool meshIsLattice(const AdaptStats& stats, const AdaptOptions& options)
 {
   // A kept input is treated as a lattice when orthogonal placement was asked for and the
   // input was aligned enough to be kept under Auto's rule (the previous orthogonal pass).
-  const bool keptLattice = stats.inputPointsKept && options.placement == PointPlacement::Orthogonal &&
+  const bool keptLattice = stats.inputPointsKept &&
+    options.placement == PointPlacement::Orthogonal &&
     stats.inputAligned >= ConformityThresholds{}.aligned;
   return stats.placementUsed == "orthogonal" || keptLattice;
 }
 
 OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options)
 {
-  OptimizationBands bands = meshIsLattice(stats, options) ? latticeOptimizationBands() : OptimizationBands{};
+  OptimizationBands bands;
+  if (stats.pointLocalFlood && stats.placementUsed == "orthogonal")
+  {
+    bands = floodOptimizationBands();
+  }
+  else if (meshIsLattice(stats, options))
+  {
+    bands = latticeOptimizationBands();
+  }
   if (stats.inputPointsKept)
   {
     // A conforming input is adapted in place: smoothing may not push its edges out of the

@@ -19,7 +19,8 @@ std::size_t placeVolumePoints(AdaptContext& ctx);
 bool meshIsLattice(const AdaptStats& stats, const AdaptOptions& options);
 
 /// The optimisation bands that suit the placement used (the lattice keeps wider bands; so
-/// does a kept input that Auto's rule judged aligned, under orthogonal placement). For a kept
+/// does a kept input that Auto's rule judged aligned, under orthogonal placement; the
+/// point-local flood has bands halfway to the standard ones). For a kept
 /// input, smoothing also keeps edges within the collapse / split bands.
 OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptions& options);
 

@@ -4,6 +4,7 @@
 
 #include "adapt/MeshAdapter.h"
 #include "adapt/PointPlacement.h"
+#include "metric/AnalyticMetric.h"
 #include "quality/MeshQuality.h"
 
 #include <gtest/gtest.h>
@@ -31,7 +32,8 @@ private:
 
 /// Median orthogonality deviation (deg) of the tets with no boundary vertex, and the share
 /// of aligned edges among edges with two interior ends.
-void interiorFigures(const AdaptResult& r, const MetricField& f, double& orthoMedian, double& alignedShare)
+void interiorFigures(
+  const AdaptResult& r, const MetricField& f, double& orthoMedian, double& alignedShare)
 {
   std::vector<Metric> metrics;
   for (const Vec3& p : r.points)
@@ -126,4 +128,32 @@ TEST(LatticePlacement, ConstantAnisotropicMetricGivesRightAngleInteriorLattice)
   interiorFigures(r, f, ortho, aligned);
   EXPECT_LT(ortho, 2.0) << "aligned " << aligned;
   EXPECT_GT(aligned, 0.55) << "ortho " << ortho;
+}
+
+TEST(LatticePlacement, CurvedFramesGrowTheFloodWithinItsBands)
+{
+  // Polar-1's principal frame turns by 45 deg over the seed's sheet: the point-local flood
+  // runs. Its bands (halfway to the standard ones) and its 0.8-step clearance keep the count
+  // near the prediction and most edges in band; with the lattice's bands and the front's 0.7
+  // clearance this case gave 1.40x the predicted tets and 87.7% in band (now 1.21x, 90.2%).
+  const testmesh::Mesh box = testmesh::box(6, 6, 6);
+  const AnalyticMetric f(AnalyticMetricKind::Polar1, 0.01, 0.1);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &f;
+  AdaptOptions o;
+  o.placement = PointPlacement::Orthogonal;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, o, np);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_TRUE(r.stats.pointLocalFlood);
+  EXPECT_EQ(r.stats.placementUsed, "orthogonal");
+  const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+  EXPECT_EQ(v.nonPositive, 0u);
+  EXPECT_NEAR(v.volume, 1.0, 1e-9);
+  const double overFill = static_cast<double>(r.tets.size()) / r.stats.predictedTets;
+  EXPECT_LT(overFill, 1.3) << r.tets.size() << " tets for " << r.stats.predictedTets
+                           << " predicted";
+  EXPECT_GT(r.stats.edgesInBand, 0.89);
 }
