@@ -4,7 +4,11 @@
 // pass's input; up to --passes passes (stops early once the tet count changes < 2%).
 // Usage: bench_adapt [--case cube-linear|polar-1|all] [--h0 X|all] [--placement
 //   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep]
-//   [--background] [--scaling]
+//   [--background] [--scaling] [--write PREFIX] [--box N]
+// --box: the first input is an N^3 box (default 10, the UGAWG protocol's), to measure how the
+// result depends on the input's resolution.
+// --write: each pass's output as PREFIX_passN.vtk (legacy VTK, with the point kind), for
+// inspection in ParaView.
 // Default: cube-linear and polar-1 at h0 = 0.01, every placement, 3 passes (about 1-2 min).
 #include "../Core/test_adapt_meshes.h"
 
@@ -27,6 +31,33 @@ using namespace metricalign;
 
 namespace
 {
+/// Legacy-VTK unstructured grid of the tets, with the point kind (0 interior ... 3 corner).
+void writeLegacyVtk(const std::string& path, const AdaptResult& r)
+{
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f)
+  {
+    std::printf("cannot write %s\n", path.c_str());
+    return;
+  }
+  std::fprintf(
+    f, "# vtk DataFile Version 3.0\nbench_adapt output\nASCII\nDATASET UNSTRUCTURED_GRID\n");
+  std::fprintf(f, "POINTS %zu double\n", r.points.size());
+  for (const Vec3& p : r.points)
+    std::fprintf(f, "%.17g %.17g %.17g\n", p[0], p[1], p[2]);
+  std::fprintf(f, "CELLS %zu %zu\n", r.tets.size(), 5 * r.tets.size());
+  for (const auto& t : r.tets)
+    std::fprintf(f, "4 %d %d %d %d\n", t[0], t[1], t[2], t[3]);
+  std::fprintf(f, "CELL_TYPES %zu\n", r.tets.size());
+  for (std::size_t i = 0; i < r.tets.size(); ++i)
+    std::fprintf(f, "10\n");
+  std::fprintf(
+    f, "POINT_DATA %zu\nSCALARS point_kind int 1\nLOOKUP_TABLE default\n", r.points.size());
+  for (int k : r.pointKind)
+    std::fprintf(f, "%d\n", k);
+  std::fclose(f);
+}
+
 double peakRssMb()
 {
   rusage u{};
@@ -61,11 +92,12 @@ struct PassFigures
   std::size_t tets = 0;
 };
 
-void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, PointPlacement placement,
-  int passes, bool background, int iters, InputPoints inputPoints)
+void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
+  PointPlacement placement, int passes, bool background, int iters, InputPoints inputPoints,
+  const std::string& writePrefix, int boxCells)
 {
   const AnalyticMetric analytic(kind, h0, 0.1);
-  testmesh::Mesh box = testmesh::box(10, 10, 10);
+  testmesh::Mesh box = testmesh::box(boxCells, boxCells, boxCells);
   std::vector<Vec3> points = box.points;
   std::vector<std::array<int, 4>> tets = box.tets;
   std::unique_ptr<BackgroundMesh> bg;
@@ -81,7 +113,8 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     bg = std::make_unique<BackgroundMesh>(tm, fm);
   }
   const MetricField& field = background ? static_cast<const MetricField&>(*bg) : analytic;
-  std::printf("\n== %s h0=%g placement=%s metric=%s\n", caseName.c_str(), h0, placementName(placement),
+  std::printf("\n== %s h0=%g placement=%s metric=%s\n", caseName.c_str(), h0,
+    placementName(placement),
     background ? "40^3 BackgroundMesh (interpolated)" : "AnalyticMetric (direct)");
   AdaptOptions opt;
   opt.placement = placement;
@@ -114,27 +147,35 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0, Po
     const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
     const auto& s = q.summary;
     const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
-    std::printf("pass %d: %.2fs (%.0f tets/s) cpu %.2fs (%.0f tets/cpu-s) rss %.0f MB (%.0f B/tet) | V %zu T %zu | band %.2f%% | Q mean %.3f min %.3f |"
-                " aligned %.1f%% | ortho med %.1f deg | len %.3f-%.3f | bad %zu nonmanifold %zu vol %.6f\n",
-      pass, sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb(), peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets,
-      100 * s.edgesInBand, s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
+    std::printf(
+      "pass %d: %.2fs (%.0f tets/s) cpu %.2fs (%.0f tets/cpu-s) rss %.0f MB (%.0f B/tet) | V %zu T "
+      "%zu | band %.2f%% | Q mean %.3f min %.3f |"
+      " aligned %.1f%% | ortho med %.1f deg | len %.3f-%.3f | bad %zu nonmanifold %zu vol %.6f\n",
+      pass, sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb(),
+      peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets, 100 * s.edgesInBand,
+      s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
       s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold, v.volume);
-    std::printf("   %s | stages:", r.stats.inputPointsKept ? "input points kept" : ("placed: " + r.stats.placementUsed).c_str());
+    std::printf("   %s | stages:",
+      r.stats.inputPointsKept ? "input points kept" : ("placed: " + r.stats.placementUsed).c_str());
     for (const auto& [name, t] : r.stats.stageSeconds)
       std::printf(" %s %.2f", name.c_str(), t);
-    std::printf(" | split %.2f collapse %.2f swap %.2f smooth %.2f", r.stats.splitSeconds, r.stats.collapseSeconds,
-      r.stats.swapSeconds, r.stats.smoothSeconds);
-    std::printf(" | rejected close %zu other %zu", r.stats.rejectedTooClose, r.stats.rejectedOutside);
+    std::printf(" | split %.2f collapse %.2f swap %.2f smooth %.2f", r.stats.splitSeconds,
+      r.stats.collapseSeconds, r.stats.swapSeconds, r.stats.smoothSeconds);
+    std::printf(
+      " | rejected close %zu other %zu", r.stats.rejectedTooClose, r.stats.rejectedOutside);
     std::printf(" | changes/iteration");
     for (std::size_t c : r.stats.changesPerIteration)
       std::printf(" %zu", c);
     std::printf(" | s/iteration");
     for (double c : r.stats.secondsPerIteration)
       std::printf(" %.2f", c);
-    std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n", r.stats.inserted,
-      r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
+    std::printf(" | inserted %zu split %zu collapsed %zu swapped %zu smoothed %zu\n",
+      r.stats.inserted, r.stats.split, r.stats.collapsed, r.stats.swapped, r.stats.smoothed);
     std::fflush(stdout);
-    const bool converged = lastTets && std::abs(double(r.tets.size()) - double(lastTets)) < 0.02 * lastTets;
+    if (!writePrefix.empty())
+      writeLegacyVtk(writePrefix + "_pass" + std::to_string(pass) + ".vtk", r);
+    const bool converged =
+      lastTets && std::abs(double(r.tets.size()) - double(lastTets)) < 0.02 * lastTets;
     lastTets = r.tets.size();
     points = r.points;
     tets = r.tets;
@@ -167,7 +208,8 @@ void runScaling()
     AdaptResult r = adaptMesh(in, opt, np);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = userCpuSeconds() - c0;
-    std::printf("h %.3f: %zu tets in %.2fs (%.0f tets/s), cpu %.2fs (%.0f tets/cpu-s), rss %.0f MB\n", h,
+    std::printf(
+      "h %.3f: %zu tets in %.2fs (%.0f tets/s), cpu %.2fs (%.0f tets/cpu-s), rss %.0f MB\n", h,
       r.tets.size(), sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb());
     std::fflush(stdout);
     lx.push_back(std::log(double(r.tets.size())));
@@ -195,6 +237,8 @@ int main(int argc, char** argv)
   int passes = 3;
   int iters = -1;
   bool background = false, scaling = false;
+  std::string writePrefix;
+  int boxCells = 10;
   InputPoints inputPoints = InputPoints::Auto;
   for (int i = 1; i < argc; ++i)
   {
@@ -213,17 +257,24 @@ int main(int argc, char** argv)
     else if (a == "--input-points")
     {
       const std::string v = next();
-      inputPoints = v == "keep" ? InputPoints::Keep : v == "replace" ? InputPoints::Replace : InputPoints::Auto;
+      inputPoints = v == "keep" ? InputPoints::Keep
+        : v == "replace"        ? InputPoints::Replace
+                                : InputPoints::Auto;
     }
     else if (a == "--background")
       background = true;
     else if (a == "--scaling")
       scaling = true;
+    else if (a == "--write")
+      writePrefix = next();
+    else if (a == "--box")
+      boxCells = std::stoi(next());
     else
     {
       std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
-                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep] "
-                  "[--background] [--scaling]\n",
+                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points "
+                  "auto|replace|keep] "
+                  "[--background] [--scaling] [--write PREFIX] [--box N]\n",
         argv[0]);
       return a == "--help" ? 0 : 1;
     }
@@ -253,6 +304,6 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(name, kind, h0, p, passes, background, iters, inputPoints);
+        runCase(name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells);
   return 0;
 }
