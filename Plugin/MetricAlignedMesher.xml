@@ -53,7 +53,11 @@
           right-angle placement along the principal directions, giving quasi-structured,
           metric-aligned elements; where the lattice cannot grow (a mesh whose points are all
           on its surface, as Delaunay 3D makes), the standard front completes the fill and the
-          summary's "placement_used" says so. Default Orthogonal.
+          summary's "placement_used" says so. When the input is far from the metric (under
+          75% of its edges in band), the lattice is grown twice: the second time into the
+          optimised first result emptied of its interior points, against its optimised
+          surface (summary "lattice_refilled"; the second fill is more regular, for up to
+          twice the time). Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InputPoints" label="Input Points" command="SetInputPoints"

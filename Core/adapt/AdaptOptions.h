@@ -53,6 +53,9 @@ struct AdaptOptions
   /// Weight (fraction of spacing^2) of alternate lattice points in the power cavity test of
   /// orthogonal placement: > 0 splits lattice cells into 4 right-corner tets + 1 regular tet.
   double orthogonalWeight = 0.1;
+  /// Orthogonal placement grows its lattice twice when the input is re-placed: the second
+  /// time into the optimised first mesh emptied of its interior points (MeshAdapter.h).
+  bool refillLattice = true;
   /// Surface flips (boundary edge swaps within planar patches, faces coplanar within 2 deg)
   /// during optimisation.
   bool surfaceFlips = true;

@@ -57,22 +57,27 @@ std::string AdaptStats::toJson() const
   }
   o << (stageSeconds.empty() ? "" : ",") << "\"total\":" << totalSeconds << "}";
   o << ",\"input_vertices\":" << inputVertices << ",\"input_tets\":" << inputTets
-    << ",\"vertices\":" << vertices << ",\"tets\":" << tets << ",\"inserted\":" << inserted << ",\"placement_used\":" << quoted(placementUsed)
+    << ",\"vertices\":" << vertices << ",\"tets\":" << tets << ",\"inserted\":" << inserted
+    << ",\"placement_used\":" << quoted(placementUsed)
+    << ",\"lattice_flood\":" << (pointLocalFlood ? "true" : "false")
+    << ",\"lattice_refilled\":" << (latticeRefilled ? "true" : "false")
     << ",\"input_points_kept\":" << (inputPointsKept ? "true" : "false")
-    << ",\"input_edges_in_band\":" << inputEdgesInBand << ",\"input_quality_min\":" << inputMinQuality
-    << ",\"input_aligned\":" << inputAligned
+    << ",\"input_edges_in_band\":" << inputEdgesInBand
+    << ",\"input_quality_min\":" << inputMinQuality << ",\"input_aligned\":" << inputAligned
     << ",\"rejected_too_close\":" << rejectedTooClose << ",\"rejected_outside\":" << rejectedOutside
     << ",\"split\":" << split << ",\"collapsed\":" << collapsed << ",\"swapped\":" << swapped
-    << ",\"smoothed\":" << smoothed << ",\"ridge_edges\":" << ridgeEdges << ",\"corners\":" << corners
-    << ",\"iterations\":" << iterations << ",\"changes_per_iteration\":[";
+    << ",\"smoothed\":" << smoothed << ",\"ridge_edges\":" << ridgeEdges
+    << ",\"corners\":" << corners << ",\"iterations\":" << iterations
+    << ",\"changes_per_iteration\":[";
   for (std::size_t i = 0; i < changesPerIteration.size(); ++i)
   {
     o << (i ? "," : "") << changesPerIteration[i];
   }
-  o << "]"  << ",\"predicted_tets\":" << predictedTets
-    << ",\"edges_in_band\":" << edgesInBand << ",\"quality_min\":" << minQuality
-    << ",\"quality_mean\":" << meanQuality << ",\"edge_length_min\":" << minEdgeLength
-    << ",\"edge_length_max\":" << maxEdgeLength << ",\"targets_not_met\":[";
+  o << "]"
+    << ",\"predicted_tets\":" << predictedTets << ",\"edges_in_band\":" << edgesInBand
+    << ",\"quality_min\":" << minQuality << ",\"quality_mean\":" << meanQuality
+    << ",\"edge_length_min\":" << minEdgeLength << ",\"edge_length_max\":" << maxEdgeLength
+    << ",\"targets_not_met\":[";
   for (std::size_t i = 0; i < targetsNotMet.size(); ++i)
   {
     o << (i ? "," : "") << quoted(targetsNotMet[i]);

@@ -26,6 +26,8 @@ struct AdaptStats
   /// The orthogonal placement grew the point-local flood (a principal frame that turns over
   /// the seed's sheet, LatticePlacement.h), not the straight lattice.
   bool pointLocalFlood = false;
+  /// The orthogonal lattice was grown a second time (MeshAdapter.h, "refill").
+  bool latticeRefilled = false;
   /// The input's interior points were kept and adapted in place (no placement ran); then
   /// placementUsed is "input". Input conformity as measured before adapting (InputConformity.h;
   /// inputAligned -1 when not measured).

@@ -72,6 +72,14 @@ constexpr double kSliverQuality = 0.05;
 /// total 67 -> 51 CPU-s; at 0.34M tets no gain.
 constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
+/// An orthogonal lattice grown from an input with fewer edges in band than this is grown a
+/// second time, into the first result emptied of its interior points. The first lattice grows
+/// against a surface only split to size (the input's own triangulation refined); the second
+/// against the surface the first optimisation smoothed and flipped. Cube-linear h0=0.001 from
+/// the 10^3 box (45% in band): orthogonality median 19.8 -> 13.8 deg, band 94.5 -> 95.6%,
+/// 0.6 -> 1.1 s; from a 20^3 box 29.1 -> 19.2 deg, 87.6 -> 93.6%. From an input already
+/// adapted (polar-1's second pass, 85% in band) it doubled the time for no gain.
+constexpr double kRefillBelowInputBand = 0.75;
 
 std::string where(const Vec3& p)
 {
@@ -130,7 +138,8 @@ void summarise(AdaptContext& ctx)
       }
     }
   }
-  st.edgesInBand = edges.empty() ? 0.0 : static_cast<double>(inBand) / static_cast<double>(edges.size());
+  st.edgesInBand =
+    edges.empty() ? 0.0 : static_cast<double>(inBand) / static_cast<double>(edges.size());
   st.minEdgeLength = edges.empty() ? 0.0 : lmin;
   st.maxEdgeLength = lmax;
   st.minQuality = nt ? qmin : 0.0;
@@ -145,21 +154,22 @@ void summarise(AdaptContext& ctx)
   if (!lattice && st.edgesInBand < 0.995)
   {
     o.str("");
-    o << "edges in [1/sqrt2, sqrt2]: " << 100.0 * st.edgesInBand << "% < 99.5%; shortest " << lmin << " at "
-      << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
+    o << "edges in [1/sqrt2, sqrt2]: " << 100.0 * st.edgesInBand << "% < 99.5%; shortest " << lmin
+      << " at " << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
   if (lattice && (lmin < 0.4 || lmax > 2.5))
   {
     o.str("");
-    o << "edges outside [0.4, 2.5]: shortest " << lmin << " at " << where(worstShort) << ", longest " << lmax
-      << " at " << where(worstLong);
+    o << "edges outside [0.4, 2.5]: shortest " << lmin << " at " << where(worstShort)
+      << ", longest " << lmax << " at " << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
   if (st.minQuality < minQualityTarget)
   {
     o.str("");
-    o << "minimum quality " << st.minQuality << " < " << minQualityTarget << " at " << where(worstQ);
+    o << "minimum quality " << st.minQuality << " < " << minQualityTarget << " at "
+      << where(worstQ);
     st.targetsNotMet.push_back(o.str());
   }
 }
@@ -274,7 +284,44 @@ double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::a
   return c * 6.0 * std::sqrt(2.0);
 }
 
-AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress)
+namespace
+{
+/// The optimisation cycles, until a cycle changes less than 0.2% of the tets or the
+/// iteration cap; progress from `from` to `to`.
+void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  AdaptStats& stats = ctx.stats;
+  const AdaptOptions& options = ctx.options;
+  const OptimizationBands bands = optimizationBandsFor(stats, options);
+  for (int it = 0; it < options.maxIterations; ++it)
+  {
+    ctx.progress.progress(
+      from + (to - from) * it / std::max(1, options.maxIterations), "optimisation");
+    ++stats.iterations;
+    const auto c0 = Clock::now();
+    std::size_t changes = optimizationCycle(ctx, bands);
+    if (keptInput || it >= kSliverRemovalFromCycle)
+    {
+      changes += removeSliverVertices(ctx, kSliverQuality);
+    }
+    stats.changesPerIteration.push_back(changes);
+    stats.secondsPerIteration.push_back(std::chrono::duration<double>(Clock::now() - c0).count());
+    // Converged when a cycle changes less than 0.2% of the tets (later cycles only churn).
+    // A kept input may stop after its first cycle: it conformed already, and the repeated
+    // cycles only re-smoothed it by tiny steps (cube-linear kept pass: 3 cycles, 66, 20 and 6
+    // changes, 0.5 s; the same band and quality after one).
+    const int minCycles = keptInput ? 0 : 2;
+    if (changes == 0 || (it >= minCycles && changes * 500 < mesh.liveTetCount()))
+    {
+      break;
+    }
+  }
+}
+} // namespace
+
+AdaptResult adaptMesh(
+  const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress)
 {
   AdaptResult result;
   const auto t0 = Clock::now();
@@ -328,7 +375,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     timer.begin("check", 0.0);
     if (!mesh.build(pts, tets, input.tetRegion))
     {
-      result.message = "adaptMesh: the input is not a manifold tet mesh (a face is shared by 3+ tets)";
+      result.message =
+        "adaptMesh: the input is not a manifold tet mesh (a face is shared by 3+ tets)";
       return result;
     }
     const auto [cellVolume, enclosedVolume] = cellAndEnclosedVolume(mesh);
@@ -340,7 +388,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       o.precision(8);
       o << "adaptMesh: the input cells overlap (a tangled mesh: their volume " << cellVolume
         << " exceeds the " << enclosedVolume
-        << " their boundary encloses; folded cells re-oriented are one cause). Untangle the input first";
+        << " their boundary encloses; folded cells re-oriented are one cause). Untangle the input "
+           "first";
       result.message = o.str();
       return result;
     }
@@ -353,7 +402,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       const double d = m.determinant();
       if (!std::isfinite(d) || !(d > 0.0))
       {
-        result.message = "adaptMesh: the metric at point " + std::to_string(v) + " is not positive definite";
+        result.message =
+          "adaptMesh: the metric at point " + std::to_string(v) + " is not positive definite";
         return result;
       }
       mesh.setMetric(static_cast<int>(v), m);
@@ -370,7 +420,8 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     }
     const bool keepPoints = decideInputPoints(ctx);
     const double predictedVertices = stats.predictedTets / 5.0;
-    ctx.maxVertices = pts.size() + static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
+    ctx.maxVertices = pts.size() +
+      static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
 
     timer.begin("surface", 0.05);
     boundary.build(mesh, options.featureAngleDeg, input.taggedFaces, input.faceTags);
@@ -380,11 +431,11 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     // The coarse input's interior points are removed (before placement where collapses
     // allow, after it for the rest) so that they neither block nor distort the new points.
     timer.begin("cleanup", 0.15);
-    const std::size_t inputCount = pts.size();
-    ctx.inputVertexCount = inputCount;
-    auto coarsePoints = [&]() {
+    ctx.inputVertexCount = pts.size();
+    auto coarsePoints = [&]()
+    {
       std::vector<int> coarse;
-      for (std::size_t v = 0; v < inputCount; ++v)
+      for (std::size_t v = 0; v < ctx.inputVertexCount; ++v)
       {
         if (mesh.kind[v] == VertexKind::Interior && mesh.vertexTet[v] >= 0)
         {
@@ -393,13 +444,20 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
       }
       return coarse;
     };
-    for (int round = 0; round < 3 && !keepPoints; ++round)
+    auto removeCoarsePoints = [&]()
     {
-      // Any valid tet will do here: the region is re-meshed by the placement.
-      if (removeVertices(ctx, coarsePoints(), 0.0, 1e300) == 0)
+      for (int round = 0; round < 3; ++round)
       {
-        break;
+        // Any valid tet will do here: the region is re-meshed by the placement.
+        if (removeVertices(ctx, coarsePoints(), 0.0, 1e300) == 0)
+        {
+          break;
+        }
       }
+    };
+    if (!keepPoints)
+    {
+      removeCoarsePoints();
     }
 
     // Every stage is timed even when kept points skip it: the summary keeps one shape.
@@ -408,37 +466,37 @@ AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, Prog
     {
       placeVolumePoints(ctx);
     }
-    timer.begin("cleanup_after_placement", 0.5);
+    timer.begin("cleanup_after_placement", 0.4);
     if (!keepPoints)
     {
       removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
     }
     ctx.inputVertexCount = 0;
 
-    timer.begin("optimisation", 0.6);
+    timer.begin("optimisation", 0.45);
     reorderSpatially(ctx, kSpatialOrderMinTets);
-    const OptimizationBands bands = optimizationBandsFor(stats, options);
-    for (int it = 0; it < options.maxIterations; ++it)
+    optimise(ctx, keepPoints, 0.45, 0.7);
+
+    // The lattice is grown a second time, into the optimised mesh emptied of its interior
+    // points; the optimised surface stays (see kRefillBelowInputBand).
+    timer.begin("refill", 0.7);
+    const bool refill = !keepPoints && options.refillLattice && meshIsLattice(stats, options) &&
+      stats.inputEdgesInBand < kRefillBelowInputBand;
+    if (refill)
     {
-      progress.progress(0.6 + 0.35 * it / std::max(1, options.maxIterations), "optimisation");
-      ++stats.iterations;
-      const auto c0 = Clock::now();
-      std::size_t changes = optimizationCycle(ctx, bands);
-      if (keepPoints || it >= kSliverRemovalFromCycle)
-      {
-        changes += removeSliverVertices(ctx, kSliverQuality);
-      }
-      stats.changesPerIteration.push_back(changes);
-      stats.secondsPerIteration.push_back(std::chrono::duration<double>(Clock::now() - c0).count());
-      // Converged when a cycle changes less than 0.2% of the tets (later cycles only churn).
-      // A kept input may stop after its first cycle: it conformed already, and the repeated
-      // cycles only re-smoothed it by tiny steps (cube-linear kept pass: 3 cycles, 66, 20 and 6
-      // changes, 0.5 s; the same band and quality after one).
-      const int minCycles = keepPoints ? 0 : 2;
-      if (changes == 0 || (it >= minCycles && changes * 500 < mesh.liveTetCount()))
-      {
-        break;
-      }
+      stats.latticeRefilled = true;
+      ctx.inputVertexCount = mesh.points.size();
+      removeCoarsePoints();
+      placeVolumePoints(ctx);
+      removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
+      ctx.inputVertexCount = 0;
+      ctx.sweeps = {};
+    }
+    timer.begin("refill_optimisation", 0.8);
+    if (refill)
+    {
+      reorderSpatially(ctx, kSpatialOrderMinTets);
+      optimise(ctx, false, 0.8, 0.95);
     }
 
     timer.begin("output", 0.95);

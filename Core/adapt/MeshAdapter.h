@@ -10,6 +10,10 @@
 ///  "cleanup"      removal of the coarse input's interior points before placement;
 ///  "cleanup_after_placement"  the same for those the placement unblocked;
 ///  "optimisation" cycles of split / collapse / reconnection / smoothing (maxIterations);
+///  "refill"       orthogonal placement from an input far from the metric (< 75% of its edges
+///                 in band; options.refillLattice): the optimised mesh loses its interior
+///                 points and the lattice grows again against the optimised surface;
+///  "refill_optimisation"  the optimisation cycles again (maxIterations more at most);
 ///  "output"       compaction, own summary and the list of targets not met.
 /// The mesh is valid at every step (every new tet certainly positive). Deterministic.
 #pragma once

@@ -5,6 +5,7 @@
 // Usage: bench_adapt [--case cube-linear|polar-1|all] [--h0 X|all] [--placement
 //   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep]
 //   [--background] [--scaling] [--write PREFIX] [--box N]
+// --no-refill: orthogonal placement grows its lattice once (AdaptOptions::refillLattice).
 // --box: the first input is an N^3 box (default 10, the UGAWG protocol's), to measure how the
 // result depends on the input's resolution.
 // --write: each pass's output as PREFIX_passN.vtk (legacy VTK, with the point kind), for
@@ -94,7 +95,7 @@ struct PassFigures
 
 void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
   PointPlacement placement, int passes, bool background, int iters, InputPoints inputPoints,
-  const std::string& writePrefix, int boxCells)
+  const std::string& writePrefix, int boxCells, bool refill)
 {
   const AnalyticMetric analytic(kind, h0, 0.1);
   testmesh::Mesh box = testmesh::box(boxCells, boxCells, boxCells);
@@ -119,6 +120,7 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
   AdaptOptions opt;
   opt.placement = placement;
   opt.inputPoints = inputPoints;
+  opt.refillLattice = refill;
   if (iters >= 0)
     opt.maxIterations = iters;
   std::size_t lastTets = 0;
@@ -239,6 +241,7 @@ int main(int argc, char** argv)
   bool background = false, scaling = false;
   std::string writePrefix;
   int boxCells = 10;
+  bool refill = true;
   InputPoints inputPoints = InputPoints::Auto;
   for (int i = 1; i < argc; ++i)
   {
@@ -269,12 +272,14 @@ int main(int argc, char** argv)
       writePrefix = next();
     else if (a == "--box")
       boxCells = std::stoi(next());
+    else if (a == "--no-refill")
+      refill = false;
     else
     {
       std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
                   "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points "
                   "auto|replace|keep] "
-                  "[--background] [--scaling] [--write PREFIX] [--box N]\n",
+                  "[--background] [--scaling] [--write PREFIX] [--box N] [--no-refill]\n",
         argv[0]);
       return a == "--help" ? 0 : 1;
     }
@@ -304,6 +309,6 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells);
+        runCase(name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells, refill);
   return 0;
 }

@@ -157,3 +157,67 @@ TEST(LatticePlacement, CurvedFramesGrowTheFloodWithinItsBands)
                            << " predicted";
   EXPECT_GT(r.stats.edgesInBand, 0.89);
 }
+
+namespace
+{
+/// Share of tets whose orthogonality deviation is below 10 deg (right-corner tets).
+double rightCornerShare(const AdaptResult& r, const MetricField& f)
+{
+  std::vector<Metric> metrics;
+  for (const Vec3& p : r.points)
+  {
+    metrics.push_back(f.evaluate(p, nullptr));
+  }
+  MeshQualityOptions qo;
+  qo.threads = 1;
+  NullProgress np;
+  const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
+  std::size_t n = 0;
+  for (double d : q.cells.orthogonalityDeviationDeg)
+  {
+    n += d < 10.0 ? 1 : 0;
+  }
+  return static_cast<double>(n) / static_cast<double>(r.tets.size());
+}
+} // namespace
+
+TEST(LatticePlacement, RefillFromAFarInputGivesMoreRightCornerTets)
+{
+  // The 8^3 box has 31% of its edges in band for cube-linear h0=0.005: the lattice is grown
+  // twice. Measured: 47.7% right-corner tets and 93.7% in band, against 39.5% and 93.2%
+  // grown once (over 4^3-8^3 boxes at h0 0.01 and 0.005 the refill won 5 of 6 on right
+  // corners and 6 of 6 on band).
+  const testmesh::Mesh box = testmesh::box(8, 8, 8);
+  const AnalyticMetric f(AnalyticMetricKind::CubeLinear, 0.005, 0.1);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &f;
+  AdaptOptions o;
+  o.placement = PointPlacement::Orthogonal;
+  NullProgress np;
+  const AdaptResult twice = adaptMesh(in, o, np);
+  o.refillLattice = false;
+  const AdaptResult once = adaptMesh(in, o, np);
+  ASSERT_TRUE(twice.ok && once.ok) << twice.message << once.message;
+  EXPECT_TRUE(twice.stats.latticeRefilled);
+  EXPECT_FALSE(once.stats.latticeRefilled);
+  const testmesh::Validity v = testmesh::checkValidity(twice.points, twice.tets);
+  EXPECT_EQ(v.nonPositive, 0u);
+  EXPECT_NEAR(v.volume, 1.0, 1e-9);
+  EXPECT_GT(rightCornerShare(twice, f), rightCornerShare(once, f) + 0.03);
+  EXPECT_GE(twice.stats.edgesInBand, once.stats.edgesInBand);
+
+  // Its output is near the metric (> 75% in band): re-placed from it, the lattice grows once.
+  AdaptInput again;
+  again.points = &twice.points;
+  again.tets = &twice.tets;
+  again.metric = &f;
+  AdaptOptions replace;
+  replace.placement = PointPlacement::Orthogonal;
+  replace.inputPoints = InputPoints::Replace;
+  const AdaptResult next = adaptMesh(again, replace, np);
+  ASSERT_TRUE(next.ok) << next.message;
+  EXPECT_FALSE(next.stats.latticeRefilled);
+  EXPECT_EQ(next.stats.placementUsed, "orthogonal");
+}
