@@ -40,7 +40,8 @@ bool collapseOntoNearest(AdaptContext& ctx, int v, double minQuality, double max
 }
 } // namespace
 
-std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength)
+std::size_t removeVertices(
+  AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength)
 {
   std::size_t removed = 0;
   for (int v : vertices)
@@ -54,7 +55,8 @@ std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, 
   return removed;
 }
 
-void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
+void touchedEdges(
+  const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
 {
   // Each edge is seen from about five tets: deduplicate by hashing first, so only the
   // distinct edges are sorted (the sort of all tet edges dominated the cycle's bookkeeping).
@@ -202,6 +204,14 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
       collapseEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
       collapseEdge(ctx, e[1], e[0], floorQ, bands.maxCollapsedLength))
     {
+      ++changes;
+    }
+    else if ((mesh.kind[e[0]] != VertexKind::Interior || mesh.kind[e[1]] != VertexKind::Interior) &&
+      (lengthenEdge(ctx, e[0], e[1], bands.collapseBelow, floorQ) ||
+        lengthenEdge(ctx, e[1], e[0], bands.collapseBelow, floorQ)))
+    {
+      // A collapse would make a tet below the floor (typically a surface point next to a
+      // ridge): the edge is lengthened instead.
       ++changes;
     }
   }

@@ -41,19 +41,120 @@ Vec3 idealApexTarget(const MutableTetMesh& mesh, int v, const std::vector<int>& 
   }
   return sum / static_cast<double>(ballV.size());
 }
+
+/// Where vertex v may move: anywhere (interior), on its input patch (surface), along the
+/// straight ridge run between its two ridge neighbours (ridge); corners and a frozen input
+/// boundary never move.
+class MoveConstraint
+{
+public:
+  MoveConstraint(
+    AdaptContext& ctx, int v, const std::vector<int>& ballV, const std::vector<int>& nbrs)
+    : ctx(ctx)
+    , kind(ctx.mesh.kind[v])
+  {
+    const MutableTetMesh& mesh = ctx.mesh;
+    if (kind == VertexKind::Corner ||
+      (kind != VertexKind::Interior && ctx.options.keepInputBoundary))
+    {
+      movable = false;
+      return;
+    }
+    if (kind == VertexKind::Ridge)
+    {
+      for (int j : nbrs)
+      {
+        if (ctx.boundary.isRidgeEdge(v, j))
+        {
+          ridgeNbrs.push_back(j);
+        }
+      }
+      movable = ridgeNbrs.size() == 2;
+    }
+    else if (kind == VertexKind::Surface)
+    {
+      for (int t : ballV)
+      {
+        for (int i = 0; i < 4 && tag < 0; ++i)
+        {
+          if (mesh.tets[t][i] != v && mesh.faceTag[t][i] >= 0)
+          {
+            tag = mesh.faceTag[t][i];
+          }
+        }
+      }
+      movable = tag >= 0;
+    }
+  }
+  bool canMove() const { return movable; }
+  /// Ridge neighbours of a ridge vertex (the ends of its straight run).
+  const std::vector<int>& ridgeNeighbours() const { return ridgeNbrs; }
+  Vec3 apply(const Vec3& p) const
+  {
+    if (kind == VertexKind::Ridge)
+    {
+      return closestPointOnSegment(p, ctx.mesh.points[ridgeNbrs[0]], ctx.mesh.points[ridgeNbrs[1]]);
+    }
+    return kind == VertexKind::Surface ? ctx.boundary.projectToSurface(p, tag) : p;
+  }
+
+private:
+  AdaptContext& ctx;
+  VertexKind kind;
+  bool movable = true;
+  int tag = -1;
+  std::vector<int> ridgeNbrs;
+};
+
+/// Worst quality cubed of v's ball with v at p (metric m there); stops below `stop3`.
+double worstQualityCubed(AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p,
+  const Metric& m, double stop3, double* sum = nullptr)
+{
+  const double sd = std::sqrt(std::max(0.0, m.determinant()));
+  double worst3 = 1e300;
+  for (int t : ballV)
+  {
+    const double q3 = ctx.qualityCubed(ctx.mesh.tets[t], v, p, m, sd);
+    worst3 = std::min(worst3, q3);
+    if (worst3 <= stop3)
+    {
+      break;
+    }
+    if (sum)
+    {
+      *sum += std::cbrt(q3);
+    }
+  }
+  return worst3;
+}
+
+/// Moves v to p (metric m) and marks its ball changed.
+void moveVertex(
+  AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p, const Metric& m)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  mesh.points[v] = p;
+  mesh.setMetric(v, m);
+  for (int t : ballV)
+  {
+    mesh.qualityCache[t] = -1.0;
+  }
+  mesh.touchTets(ballV);
+}
 } // namespace
 
 bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  const VertexKind kind = mesh.kind[v];
-  if (kind == VertexKind::Corner || (kind != VertexKind::Interior && ctx.options.keepInputBoundary))
-  {
-    return false;
-  }
   std::vector<int> ballV, nbrs;
   mesh.ball(v, ballV);
   if (ballV.empty())
+  {
+    return false;
+  }
+  mesh.neighboursFromBall(v, ballV, nbrs);
+  const MoveConstraint constraint(ctx, v, ballV, nbrs);
+  if (!constraint.canMove())
   {
     return false;
   }
@@ -72,9 +173,9 @@ bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
   // A relative margin keeps a null move (p == x, e.g. a projection back onto the same
   // point) from passing on the rounding of the cube.
   const double oldMin3 = oldMin * oldMin * oldMin * (1.0 + 1e-9);
-  mesh.neighboursFromBall(v, ballV, nbrs);
   const Vec3 x = mesh.points[v];
-  auto keepsLengths = [&](const Vec3& p, const Metric& m) {
+  auto keepsLengths = [&](const Vec3& p, const Metric& m)
+  {
     if (!rules.lengths.active())
     {
       return true;
@@ -89,19 +190,12 @@ bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
     }
     return true;
   };
+  // A ridge vertex is pulled by its two ridge neighbours only.
+  const bool ridge = mesh.kind[v] == VertexKind::Ridge;
   Vec3 target = Vec3::Zero();
   int count = 0;
-  std::vector<int> ridgeNbrs;
-  for (int j : nbrs)
+  for (int j : ridge ? constraint.ridgeNeighbours() : nbrs)
   {
-    if (kind == VertexKind::Ridge && !ctx.boundary.isRidgeEdge(v, j))
-    {
-      continue;
-    }
-    if (kind == VertexKind::Ridge)
-    {
-      ridgeNbrs.push_back(j);
-    }
     const double l = ctx.edgeLength(v, j);
     if (!(l > 0.0))
     {
@@ -110,67 +204,74 @@ bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
     target += mesh.points[j] + (x - mesh.points[j]) / l;
     ++count;
   }
-  if (count == 0 || (kind == VertexKind::Ridge && ridgeNbrs.size() != 2))
+  if (count == 0)
   {
     return false;
   }
   target /= count;
   target = 0.5 * (target + idealApexTarget(mesh, v, ballV));
-  int tag = -1;
-  if (kind == VertexKind::Surface)
-  {
-    for (int t : ballV)
-    {
-      for (int i = 0; i < 4 && tag < 0; ++i)
-      {
-        if (mesh.tets[t][i] != v && mesh.faceTag[t][i] >= 0)
-        {
-          tag = mesh.faceTag[t][i];
-        }
-      }
-    }
-  }
   for (double w : { 1.0, 0.5, 0.25 })
   {
-    Vec3 p = x + w * (target - x);
-    if (kind == VertexKind::Ridge)
-    {
-      // Only along the straight ridge run between its two ridge neighbours.
-      p = closestPointOnSegment(p, mesh.points[ridgeNbrs[0]], mesh.points[ridgeNbrs[1]]);
-    }
-    else if (kind == VertexKind::Surface)
-    {
-      if (tag < 0)
-      {
-        return false;
-      }
-      p = ctx.boundary.projectToSurface(p, tag);
-    }
+    const Vec3 p = constraint.apply(x + w * (target - x));
     const Metric m = ctx.metricAt(p);
-    const double sd = std::sqrt(std::max(0.0, m.determinant()));
-    double newMin3 = 1e300; // Q^3: same order as Q without cube roots
     double newSum = 0.0;
-    const double stop3 = meanMode ? floor3 : oldMin3;
-    for (int t : ballV)
-    {
-      const double q3 = ctx.qualityCubed(mesh.tets[t], v, p, m, sd);
-      newMin3 = std::min(newMin3, q3);
-      if (newMin3 <= stop3)
-      {
-        break;
-      }
-      newSum += meanMode ? std::cbrt(q3) : 0.0;
-    }
-    const bool better = newMin3 > oldMin3 || (meanMode && newMin3 > floor3 && newSum > oldSum * (1.0 + 1e-9));
+    const double newMin3 = worstQualityCubed(
+      ctx, v, ballV, p, m, meanMode ? floor3 : oldMin3, meanMode ? &newSum : nullptr);
+    const bool better =
+      newMin3 > oldMin3 || (meanMode && newMin3 > floor3 && newSum > oldSum * (1.0 + 1e-9));
     if (better && keepsLengths(p, m))
     {
-      mesh.points[v] = p;
-      mesh.setMetric(v, m);
-      for (int t : ballV)
-      {
-        mesh.qualityCache[t] = -1.0;
-      }
-      mesh.touchTets(ballV);
+      moveVertex(ctx, v, ballV, p, m);
+      ++ctx.stats.smoothed;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double minQuality)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const double l = ctx.edgeLength(v, other);
+  if (!(l > 0.0) || l >= target)
+  {
+    return false;
+  }
+  std::vector<int> ballV, nbrs;
+  mesh.ball(v, ballV);
+  mesh.neighboursFromBall(v, ballV, nbrs);
+  const MoveConstraint constraint(ctx, v, ballV, nbrs);
+  if (ballV.empty() || !constraint.canMove())
+  {
+    return false;
+  }
+  double oldMin = 1e300;
+  for (int t : ballV)
+  {
+    oldMin = std::min(oldMin, ctx.tetQuality(t));
+  }
+  const double floorQ = std::min(oldMin, minQuality);
+  const double floor3 = floorQ * floorQ * floorQ;
+  const Vec3 x = mesh.points[v];
+  const Vec3 away = x - mesh.points[other];
+  for (double w : { 1.0, 0.5, 0.25 })
+  {
+    const Vec3 p = constraint.apply(x + w * (target / l - 1.0) * away);
+    const Metric m = ctx.metricAt(p);
+    const double after = edgeLength(m, mesh.metrics[other], mesh.points[other] - p);
+    if (!(after > l))
+    {
+      continue;
+    }
+    // No other edge of v may end up shorter than this one was.
+    bool shortens = false;
+    for (int j : nbrs)
+    {
+      shortens = shortens || (j != other && edgeLength(m, mesh.metrics[j], mesh.points[j] - p) < l);
+    }
+    if (!shortens && worstQualityCubed(ctx, v, ballV, p, m, floor3) > floor3)
+    {
+      moveVertex(ctx, v, ballV, p, m);
       ++ctx.stats.smoothed;
       return true;
     }

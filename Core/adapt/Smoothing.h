@@ -29,6 +29,13 @@ struct SmoothingRules
 /// Tries to move vertex v by the rules; true if it moved.
 bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules);
 
+/// Moves v away from `other` (within its constraint: patch, ridge run) so that edge (v, other)
+/// reaches metric length `target`, for a short edge no collapse could remove (its collapse
+/// would make a tet below the floor). Trials at the full, half and quarter move; accepted
+/// when no tet of the ball drops below min(its worst, minQuality) and no other edge of v
+/// gets shorter than the edge was. True if v moved.
+bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double minQuality);
+
 /// One sweep over the vertices of tets below qualityBelow (in id order) whose ball changed
 /// since the previous sweep. Returns the number moved.
 std::size_t smoothingSweep(AdaptContext& ctx, double qualityBelow, const SmoothingRules& rules);

@@ -206,7 +206,8 @@ TEST(Smoothing, LengthLimitsRefuseEveryMoveThatShortensOrLengthensAnEdge)
 TEST(LocalReconnection, LengthLimitsRefuseSwapsThatMakeAnEdgeOutsideThem)
 {
   // Interior vertices pushed off the grid (deterministic pattern): poor tets that swaps mend.
-  auto distort = [](BoxFixture& f) {
+  auto distort = [](BoxFixture& f)
+  {
     for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
     {
       if (f.mesh.kind[v] == VertexKind::Interior)
@@ -264,7 +265,8 @@ double flattenOneTetOf(BoxFixture& f, int v)
       {
         const auto& q = f.mesh.tets[u];
         positive = positive &&
-          tetVolume(f.mesh.points[q[0]], f.mesh.points[q[1]], f.mesh.points[q[2]], f.mesh.points[q[3]]) > 0.0;
+          tetVolume(f.mesh.points[q[0]], f.mesh.points[q[1]], f.mesh.points[q[2]],
+            f.mesh.points[q[3]]) > 0.0;
         f.mesh.qualityCache[u] = -1.0;
       }
       if (positive && f.ctx.tetQuality(t) < 0.02)
@@ -404,7 +406,47 @@ TEST(SpatialOrder, RenumberingKeepsTheMeshItsBoundaryAndItsQuality)
   const auto edge = f.interiorEdge();
   EXPECT_TRUE(collapseEdge(f.ctx, edge[0], edge[1], 0.0, 1e300));
   int pv = -1;
-  EXPECT_EQ(insertPoint(f.ctx, Vec3(0.41, 0.43, 0.47), f.mesh.vertexTet[edge[1]], 0.1, &pv), InsertStatus::Inserted);
+  EXPECT_EQ(insertPoint(f.ctx, Vec3(0.41, 0.43, 0.47), f.mesh.vertexTet[edge[1]], 0.1, &pv),
+    InsertStatus::Inserted);
   EXPECT_TRUE(f.mesh.checkConsistency(&why)) << why;
+  f.expectValid();
+}
+
+TEST(Smoothing, LengthenEdgeMovesASurfacePointAwayFromTheRidgeOnItsFace)
+{
+  BoxFixture f;
+  auto vertexAt = [&](const Vec3& p)
+  {
+    for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+    {
+      if ((f.mesh.points[v] - p).norm() < 1e-12)
+      {
+        return static_cast<int>(v);
+      }
+    }
+    ADD_FAILURE() << "no grid point at " << p.transpose();
+    return -1;
+  };
+  // A face point of x = 0 pushed towards its ridge neighbour on y = 0: a short surface-ridge
+  // edge, as surface points next to kept ridges are left.
+  const int s = vertexAt(Vec3(0.0, 0.25, 0.5));
+  const int r = vertexAt(Vec3(0.0, 0.0, 0.5));
+  const int corner = vertexAt(Vec3(0.0, 0.0, 0.0));
+  ASSERT_EQ(f.mesh.kind[s], VertexKind::Surface);
+  ASSERT_EQ(f.mesh.kind[r], VertexKind::Ridge);
+  f.mesh.points[s] = Vec3(0.0, 0.08, 0.5);
+  f.mesh.setMetric(s, f.metric.at(f.mesh.points[s]));
+  for (auto& q : f.mesh.qualityCache)
+  {
+    q = -1.0;
+  }
+  const double before = f.ctx.edgeLength(s, r);
+  ASSERT_NEAR(before, 0.32, 1e-9);
+  EXPECT_FALSE(lengthenEdge(f.ctx, s, r, 0.3, 0.15)) << "already longer than the target";
+  EXPECT_FALSE(lengthenEdge(f.ctx, corner, r, 2.0, 0.15)) << "corners never move";
+  ASSERT_TRUE(lengthenEdge(f.ctx, s, r, 0.7, 0.15));
+  EXPECT_EQ(f.mesh.points[s][0], 0.0) << "stays on its face";
+  EXPECT_GT(f.ctx.edgeLength(s, r), before);
+  EXPECT_LE(f.ctx.edgeLength(s, r), 0.7 + 1e-9);
   f.expectValid();
 }
