@@ -22,6 +22,7 @@ OptimizationBands latticeOptimizationBands()
   bands.swapBelow = 0.35;
   bands.smoothBelow = 0.4;
   bands.smoothMeanAbove = 2.0; // never: a mean-driven move would bend the lattice's right angles
+  bands.lengthenShort = true;
   return bands;
 }
 

@@ -190,7 +190,6 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
   lap.to(ctx.stats.splitSeconds);
   for (const auto& [l, e] : shortE)
   {
-    (void)l;
     ctx.poll();
     if (mesh.vertexTet[e[0]] < 0 || mesh.vertexTet[e[1]] < 0)
     {
@@ -206,7 +205,8 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     {
       ++changes;
     }
-    else if ((mesh.kind[e[0]] != VertexKind::Interior || mesh.kind[e[1]] != VertexKind::Interior) &&
+    else if (bands.lengthenShort &&
+      (mesh.kind[e[0]] != VertexKind::Interior || mesh.kind[e[1]] != VertexKind::Interior) &&
       (lengthenEdge(ctx, e[0], e[1], bands.collapseBelow, floorQ) ||
         lengthenEdge(ctx, e[1], e[0], bands.collapseBelow, floorQ)))
     {

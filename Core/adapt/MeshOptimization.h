@@ -34,6 +34,11 @@ struct OptimizationBands
   /// Smoothing sweeps per cycle. One: with the work queues a second sweep only re-moved the
   /// first one's vertices by tiny steps (cube-linear h0=0.001: same mean quality, 20% less time).
   int smoothSweeps = 1;
+  /// Short edges with a boundary end that no collapse can remove are lengthened instead
+  /// (Smoothing.h lengthenEdge): the orthogonal lattice's bands, whose [0.4, 2.5] is a hard
+  /// target. The standard bands leave them: on standard meshes it only moved the worst tet
+  /// (a Hessian metric on a twisted box: min Q 0.21 -> 0.12) for +0.2-0.6% in band.
+  bool lengthenShort = false;
 };
 
 /// One cycle. After the first, each operator only revisits candidates whose surroundings
@@ -41,7 +46,8 @@ struct OptimizationBands
 std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
 
 /// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
-void touchedEdges(const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
+void touchedEdges(
+  const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
 
 /// Removes an interior vertex of each tet below `qualityBelow` (worst first) by a collapse onto
 /// a neighbour (nearest first) whose new tets are all at least twice as good, at any edge
@@ -50,6 +56,7 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow);
 
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.
-std::size_t removeVertices(AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength);
+std::size_t removeVertices(
+  AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength);
 
 } // namespace metricalign

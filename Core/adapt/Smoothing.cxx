@@ -263,7 +263,9 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
     {
       continue;
     }
-    // No other edge of v may end up shorter than this one was.
+    // No other edge of v may end up shorter than this one was. (Bounding the ones it
+    // lengthens as well, by the collapse's longest edge, was measured worse: cube-linear
+    // orthogonal min Q 0.36 -> 0.13, twist coarsening 0.18 -> 0.12.)
     bool shortens = false;
     for (int j : nbrs)
     {
