@@ -98,8 +98,10 @@
         <Documentation>
           Cap on optimisation cycles; the run stops earlier once a cycle changes fewer than
           0.2% of the tets (after the third cycle, or the first when the input points are kept).
-          When a target is not met within it, a warning names the target and where.
-          Range [1, 100]; default 10.
+          The cap applies to each optimisation stage (the orthogonal lattice's second fill has
+          its own). On an orthogonal lattice, a short edge at the boundary that no collapse can
+          remove is lengthened by moving its end along its patch or ridge. When a target is not
+          met within it, a warning names the target and where. Range [1, 100]; default 10.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AllowLargeOutput" label="Allow Large Output"
