@@ -12,10 +12,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkCellType.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -68,16 +68,16 @@ void completeSteinerMetrics(const TetMesh& mesh, std::vector<Metric>& metrics)
   for (const auto& around : neighbours)
   {
     const std::vector<double> weights(around.size(), 1.0);
-    metrics.push_back(around.empty() ? Metric()
-                                     : interpolateLogEuclidean(around.data(), weights.data(),
-                                         static_cast<int>(around.size())));
+    metrics.push_back(around.empty()
+        ? Metric()
+        : interpolateLogEuclidean(around.data(), weights.data(), static_cast<int>(around.size())));
   }
 }
 
 /// Boundary-region ids given on the input's 2D cells (triangles, and quads split along the
 /// diagonal through their smallest point id, as the tetrahedralisation splits them).
-void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName, const std::vector<int>& canonical,
-  std::vector<std::array<int, 3>>& faces, std::vector<int>& tags)
+void collectTaggedFaces(vtkUnstructuredGrid* input, const char* arrayName,
+  const std::vector<int>& canonical, std::vector<std::array<int, 3>>& faces, std::vector<int>& tags)
 {
   vtkDataArray* ids = arrayName ? input->GetCellData()->GetArray(arrayName) : nullptr;
   if (!ids)
@@ -220,7 +220,8 @@ int vtkMetricAlignedMesher::RequestData(
   // per-zone exports) are read as one mesh: otherwise the copies leave an internal crack that
   // the mesher would keep as boundary. The tolerance only catches exact and round-off copies.
   const std::vector<Vec3> inputPoints = toCorePoints(input->GetPoints());
-  const WeldResult weld = findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
+  const WeldResult weld =
+    findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
   TetrahedralizeResult cells = toCoreTetrahedra(input, &weld.canonical);
   if (!cells.ok)
   {
@@ -239,10 +240,11 @@ int vtkMetricAlignedMesher::RequestData(
   }
   if (weld.weldedPoints > 0)
   {
-    vtkWarningMacro(<< weld.weldedPoints
-                    << " input points coincide with other points (cells carrying their own copies of shared "
-                       "points); the copies were merged so the domain is meshed as one piece, without an "
-                       "internal crack.");
+    vtkWarningMacro(
+      << weld.weldedPoints
+      << " input points coincide with other points (cells carrying their own copies of shared "
+         "points); the copies were merged so the domain is meshed as one piece, without an "
+         "internal crack.");
   }
   completeSteinerMetrics(cells.mesh, metrics);
 
@@ -280,6 +282,7 @@ int vtkMetricAlignedMesher::RequestData(
   options.inputPoints = static_cast<metricalign::InputPoints>(this->InputPoints);
   options.featureAngleDeg = this->FeatureAngle;
   options.keepInputBoundary = this->KeepInputBoundary;
+  options.refillLattice = this->RefillLattice;
   options.maxIterations = this->MaximumIterations;
   options.allowLargeOutput = this->AllowLargeOutput;
 
@@ -378,6 +381,7 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InputPoints: " << this->InputPoints << "\n";
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepInputBoundary: " << this->KeepInputBoundary << "\n";
+  os << indent << "RefillLattice: " << this->RefillLattice << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
   os << indent << "RepairMetric: " << this->RepairMetric << "\n";

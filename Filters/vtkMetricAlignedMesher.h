@@ -52,8 +52,8 @@ public:
   /// What happens to the input's interior points. AUTO (default) keeps them and adapts the
   /// mesh in place when the input already conforms to the metric (>= 90% of its edges in
   /// [1/sqrt2, sqrt2] and worst quality >= 0.05; for ORTHOGONAL placement >= 85% in band and
-  /// >= 40% of its edges aligned), as the previous pass of an adaptation loop does; otherwise the volume is
-  /// re-placed. REPLACE always re-places; KEEP always adapts in place.
+  /// >= 40% of its edges aligned), as the previous pass of an adaptation loop does; otherwise the
+  /// volume is re-placed. REPLACE always re-places; KEEP always adapts in place.
   vtkSetClampMacro(InputPoints, int, INPUT_POINTS_AUTO, INPUT_POINTS_KEEP);
   vtkGetMacro(InputPoints, int);
   ///@}
@@ -70,6 +70,15 @@ public:
   vtkSetMacro(KeepInputBoundary, bool);
   vtkGetMacro(KeepInputBoundary, bool);
   vtkBooleanMacro(KeepInputBoundary, bool);
+  ///@}
+
+  ///@{
+  /// Orthogonal placement from an input far from the metric (< 75% of its edges in band)
+  /// grows its lattice a second time, into the optimised first result emptied of its interior
+  /// points (more right-corner tets, up to twice the time). Default on.
+  vtkSetMacro(RefillLattice, bool);
+  vtkGetMacro(RefillLattice, bool);
+  vtkBooleanMacro(RefillLattice, bool);
   ///@}
 
   ///@{
@@ -133,6 +142,7 @@ protected:
   int InputPoints = INPUT_POINTS_AUTO;
   double FeatureAngle = 30.0;
   bool KeepInputBoundary = false;
+  bool RefillLattice = true;
   int MaximumIterations = 10;
   bool AllowLargeOutput = false;
   bool RepairMetric = false;

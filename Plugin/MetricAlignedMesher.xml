@@ -92,6 +92,16 @@
         <BooleanDomain name="bool"/>
         <Documentation>Freeze the input boundary surface (only the volume is adapted). Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RefillLattice" label="Refill Lattice"
+        command="SetRefillLattice" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Orthogonal placement only. When the input is far from the metric (under 75% of its
+          edges in band), grow the lattice a second time, into the optimised first result
+          emptied of its interior points: more right-corner tets, for up to twice the time.
+          Summary key "lattice_refilled". Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" label="Maximum Iterations"
         command="SetMaximumIterations" number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="1" max="100"/>

@@ -46,12 +46,14 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   else if (inputPoints == "keep")
     mesher->SetInputPoints(vtkMetricAlignedMesher::INPUT_POINTS_KEEP);
   else
-    throw std::runtime_error("unknown --input-points '" + inputPoints + "' (auto, replace or keep)");
+    throw std::runtime_error(
+      "unknown --input-points '" + inputPoints + "' (auto, replace or keep)");
   if (args.has("--feature-angle"))
     mesher->SetFeatureAngle(args.number("--feature-angle", 30.0));
   if (args.has("--max-iterations"))
     mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 10)));
   mesher->SetKeepInputBoundary(args.has("--keep-boundary"));
+  mesher->SetRefillLattice(!args.has("--single-fill"));
   mesher->SetAllowLargeOutput(args.has("--allow-large"));
   mesher->SetRepairMetric(args.has("--repair"));
   mesher->SetComputeQuality(args.has("--quality"));
@@ -71,7 +73,8 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   const std::string stats = fieldString(adapted, metricalign::names::AdaptSummaryJson);
   std::ostringstream extra;
   extra << "\"placement\": \"" << placement << "\",\n  \"seconds_total\": " << adaptSeconds
-        << ",\n  \"peak_rss_mb\": " << peakRssMb() << ",\n  \"adapt\": " << (stats.empty() ? "{}" : stats);
+        << ",\n  \"peak_rss_mb\": " << peakRssMb()
+        << ",\n  \"adapt\": " << (stats.empty() ? "{}" : stats);
   const std::string json = extendJson(summary, extra.str());
   std::cout << json << "\n";
   if (args.has("--json"))

@@ -18,7 +18,7 @@ const Command kCommands[] = {
   { "adapt",
     "metricalign adapt IN [--metric ARRAY] -o OUT.vtu [--placement standard|aligned|orthogonal]\n"
     "            [--input-points auto|replace|keep] [--json FILE] [--feature-angle DEG]\n"
-    "            [--keep-boundary] [--max-iterations N]\n"
+    "            [--keep-boundary] [--single-fill] [--max-iterations N]\n"
     "            [--allow-large] [--quality] [--repair]",
     runAdaptCommand },
   { "analytic",
@@ -45,7 +45,8 @@ void printUsage(std::ostream& out)
   {
     out << "  " << c.usage << "\n";
   }
-  out << "MESH/IN: .vtu or legacy .vtk unstructured grid. Exit status 0 on success, 1 on bad input.\n";
+  out << "MESH/IN: .vtu or legacy .vtk unstructured grid. Exit status 0 on success, 1 on bad "
+         "input.\n";
 }
 } // namespace
 

@@ -192,6 +192,17 @@ if not record("KeepInputBoundary cube-linear 0.05", run, reference) and not run.
                         "missing, %d new" % (len(out_faces), len(in_faces), len(in_faces - out_faces),
                                              len(out_faces - in_faces)))
 
+# 5b. Refill Lattice: from this input (far from the metric) the orthogonal lattice grows twice
+# when on, once when off; both valid.
+for refill in (1, 0):
+    run = C.run_mesher(metric, Placement="Orthogonal", RefillLattice=refill)
+    if not record("RefillLattice=%d cube-linear 0.05" % refill, run, reference) and not run.errors:
+        s = C.summary(run.mesh)
+        T.check(s["input_edges_in_band"] < 0.75,
+                "RefillLattice: the input should be far from the metric, has %.3f in band" % s["input_edges_in_band"])
+        if s.get("lattice_refilled") != bool(refill):
+            failures.append("RefillLattice=%d: summary lattice_refilled is %s" % (refill, s.get("lattice_refilled")))
+
 # 6. Feature angle. a) The box: at 100 deg its 90 deg edges are no ridges (engine summary).
 run = C.run_mesher(metric, FeatureAngle=100.0, Placement="Standard")
 record("box, FeatureAngle 100 (no ridges)", run, reference, check_features=False,
