@@ -30,10 +30,20 @@ private:
   Metric m;
 };
 
-/// Median orthogonality deviation (deg) of the tets with no boundary vertex, and the share
-/// of aligned edges among edges with two interior ends.
-void interiorFigures(
-  const AdaptResult& r, const MetricField& f, double& orthoMedian, double& alignedShare)
+/// Orthogonal placement on `box` in metric f (options as given, placement set).
+AdaptResult adaptOrthogonal(const testmesh::Mesh& box, const MetricField& f, AdaptOptions o = {})
+{
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &f;
+  o.placement = PointPlacement::Orthogonal;
+  NullProgress np;
+  return adaptMesh(in, o, np);
+}
+
+/// Quality measures of an output in metric f evaluated at its points.
+MeshQualityResult qualityOf(const AdaptResult& r, const MetricField& f)
 {
   std::vector<Metric> metrics;
   for (const Vec3& p : r.points)
@@ -43,7 +53,15 @@ void interiorFigures(
   MeshQualityOptions qo;
   qo.threads = 1;
   NullProgress np;
-  const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
+  return computeMeshQuality(r.points, r.tets, metrics, qo, np);
+}
+
+/// Median orthogonality deviation (deg) of the tets with no boundary vertex, and the share
+/// of aligned edges among edges with two interior ends.
+void interiorFigures(
+  const AdaptResult& r, const MetricField& f, double& orthoMedian, double& alignedShare)
+{
+  const MeshQualityResult q = qualityOf(r, f);
   std::vector<double> ortho;
   for (std::size_t t = 0; t < r.tets.size(); ++t)
   {
@@ -110,16 +128,9 @@ TEST(LatticePlacement, ConstantAnisotropicMetricGivesRightAngleInteriorLattice)
   // edges run along z or in the tied (x, y) plane (measured aligned share 0.62; 4/6 for a
   // perfect 5-split lattice; a Kuhn-split lattice would give a median of 45 deg).
   const ConstantMetric f(Vec3(0.1, 0.1, 0.01));
-  const testmesh::Mesh box = testmesh::box(4, 4, 4);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &f;
-  AdaptOptions o;
-  o.placement = PointPlacement::Orthogonal;
-  o.maxIterations = 0;
-  NullProgress np;
-  const AdaptResult r = adaptMesh(in, o, np);
+  AdaptOptions placementOnly;
+  placementOnly.maxIterations = 0;
+  const AdaptResult r = adaptOrthogonal(testmesh::box(4, 4, 4), f, placementOnly);
   ASSERT_TRUE(r.ok) << r.message;
   const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
   EXPECT_EQ(v.nonPositive, 0u);
@@ -136,16 +147,8 @@ TEST(LatticePlacement, CurvedFramesGrowTheFloodWithinItsBands)
   // runs. Its bands (halfway to the standard ones) and its 0.8-step clearance keep the count
   // near the prediction and most edges in band; with the lattice's bands and the front's 0.7
   // clearance this case gave 1.40x the predicted tets and 87.7% in band (now 1.21x, 90.2%).
-  const testmesh::Mesh box = testmesh::box(6, 6, 6);
   const AnalyticMetric f(AnalyticMetricKind::Polar1, 0.01, 0.1);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &f;
-  AdaptOptions o;
-  o.placement = PointPlacement::Orthogonal;
-  NullProgress np;
-  const AdaptResult r = adaptMesh(in, o, np);
+  const AdaptResult r = adaptOrthogonal(testmesh::box(6, 6, 6), f);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_TRUE(r.stats.pointLocalFlood);
   EXPECT_EQ(r.stats.placementUsed, "orthogonal");
@@ -163,15 +166,7 @@ namespace
 /// Share of tets whose orthogonality deviation is below 10 deg (right-corner tets).
 double rightCornerShare(const AdaptResult& r, const MetricField& f)
 {
-  std::vector<Metric> metrics;
-  for (const Vec3& p : r.points)
-  {
-    metrics.push_back(f.evaluate(p, nullptr));
-  }
-  MeshQualityOptions qo;
-  qo.threads = 1;
-  NullProgress np;
-  const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
+  const MeshQualityResult q = qualityOf(r, f);
   std::size_t n = 0;
   for (double d : q.cells.orthogonalityDeviationDeg)
   {
@@ -189,16 +184,10 @@ TEST(LatticePlacement, RefillFromAFarInputGivesMoreRightCornerTets)
   // corners and 6 of 6 on band).
   const testmesh::Mesh box = testmesh::box(8, 8, 8);
   const AnalyticMetric f(AnalyticMetricKind::CubeLinear, 0.005, 0.1);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &f;
-  AdaptOptions o;
-  o.placement = PointPlacement::Orthogonal;
-  NullProgress np;
-  const AdaptResult twice = adaptMesh(in, o, np);
-  o.refillLattice = false;
-  const AdaptResult once = adaptMesh(in, o, np);
+  const AdaptResult twice = adaptOrthogonal(box, f);
+  AdaptOptions single;
+  single.refillLattice = false;
+  const AdaptResult once = adaptOrthogonal(box, f, single);
   ASSERT_TRUE(twice.ok && once.ok) << twice.message << once.message;
   EXPECT_TRUE(twice.stats.latticeRefilled);
   EXPECT_FALSE(once.stats.latticeRefilled);
@@ -209,14 +198,12 @@ TEST(LatticePlacement, RefillFromAFarInputGivesMoreRightCornerTets)
   EXPECT_GE(twice.stats.edgesInBand, once.stats.edgesInBand);
 
   // Its output is near the metric (> 75% in band): re-placed from it, the lattice grows once.
-  AdaptInput again;
-  again.points = &twice.points;
-  again.tets = &twice.tets;
-  again.metric = &f;
+  testmesh::Mesh adapted;
+  adapted.points = twice.points;
+  adapted.tets = twice.tets;
   AdaptOptions replace;
-  replace.placement = PointPlacement::Orthogonal;
   replace.inputPoints = InputPoints::Replace;
-  const AdaptResult next = adaptMesh(again, replace, np);
+  const AdaptResult next = adaptOrthogonal(adapted, f, replace);
   ASSERT_TRUE(next.ok) << next.message;
   EXPECT_FALSE(next.stats.latticeRefilled);
   EXPECT_EQ(next.stats.placementUsed, "orthogonal");
