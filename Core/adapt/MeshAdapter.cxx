@@ -3,12 +3,14 @@
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
 #include "adapt/InputConformity.h"
+#include "adapt/LocalReconnection.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/MutableTetMesh.h"
 #include "adapt/Predicates.h"
 #include "adapt/SpatialOrder.h"
 #include "adapt/SurfaceAdaptation.h"
 #include "adapt/VolumePlacement.h"
+#include "adapt/WorstTetRepair.h"
 #include "mesh/TetMesh.h"
 
 #include <algorithm>
@@ -80,6 +82,15 @@ constexpr int kSliverRemovalFromCycle = 2;
 /// 0.6 -> 1.1 s; from a 20^3 box 29.1 -> 19.2 deg, 87.6 -> 93.6%. From an input already
 /// adapted (polar-1's second pass, 85% in band) it doubled the time for no gain.
 constexpr double kRefillBelowInputBand = 0.75;
+/// A lattice's own edge-length target: it trades the band for right angles by design.
+constexpr EdgeLengthLimits kLatticeLengths{ 0.4, 2.5 };
+/// Tets below this quality after the last stage get the worst-tet repair. Over the Core
+/// benchmark (h0=0.001, 2 passes), 8^3-16^3 box inputs and the geometry sweep (20 runs) the
+/// worst tet rose in 15 (cube-linear orthogonal 0.355 -> 0.401, annulus orthogonal 0.310 ->
+/// 0.389, polar-1 orthogonal 0.146 -> 0.263, twist Hessian orthogonal 0.163 -> 0.200), was
+/// unchanged in 4 and fell in one second pass (from a different first-pass output); 0.3
+/// raised fewer.
+constexpr double kRepairBelowQuality = 0.4;
 
 std::string where(const Vec3& p)
 {
@@ -158,11 +169,12 @@ void summarise(AdaptContext& ctx)
       << " at " << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
-  if (lattice && (lmin < 0.4 || lmax > 2.5))
+  if (lattice && !(kLatticeLengths.allows(lmin) && kLatticeLengths.allows(lmax)))
   {
     o.str("");
-    o << "edges outside [0.4, 2.5]: shortest " << lmin << " at " << where(worstShort)
-      << ", longest " << lmax << " at " << where(worstLong);
+    o << "edges outside [" << kLatticeLengths.shortest << ", " << kLatticeLengths.longest
+      << "]: shortest " << lmin << " at " << where(worstShort) << ", longest " << lmax << " at "
+      << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
   if (st.minQuality < minQualityTarget)
@@ -316,6 +328,22 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
     {
       break;
     }
+  }
+}
+
+/// The worst-tet repair after the last stage (WorstTetRepair.h), then the swaps around the
+/// moved vertices. Its moves keep every edge within the placement's own length target: the
+/// band for standard meshes (allowing the lattice's [0.5, 2] there cost 1-1.6% of the band on
+/// polar-1 and the twist coarsening), [0.4, 2.5] for a lattice.
+void repairWorstTetsLast(AdaptContext& ctx)
+{
+  const OptimizationBands bands = optimizationBandsFor(ctx.stats, ctx.options);
+  const EdgeLengthLimits limits = meshIsLattice(ctx.stats, ctx.options)
+    ? kLatticeLengths
+    : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
+  if (repairWorstTets(ctx, kRepairBelowQuality, limits) > 0)
+  {
+    reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
   }
 }
 } // namespace
@@ -497,6 +525,10 @@ AdaptResult adaptMesh(
     {
       reorderSpatially(ctx, kSpatialOrderMinTets);
       optimise(ctx, false, 0.8, 0.95);
+    }
+    if (options.maxIterations > 0)
+    {
+      repairWorstTetsLast(ctx); // part of the optimisation: none when no cycle is asked for
     }
 
     timer.begin("output", 0.95);

@@ -1,5 +1,7 @@
 #include "adapt/Smoothing.h"
 
+#include "adapt/VertexMove.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -42,105 +44,6 @@ Vec3 idealApexTarget(const MutableTetMesh& mesh, int v, const std::vector<int>& 
   return sum / static_cast<double>(ballV.size());
 }
 
-/// Where vertex v may move: anywhere (interior), on its input patch (surface), along the
-/// straight ridge run between its two ridge neighbours (ridge); corners and a frozen input
-/// boundary never move.
-class MoveConstraint
-{
-public:
-  MoveConstraint(
-    AdaptContext& ctx, int v, const std::vector<int>& ballV, const std::vector<int>& nbrs)
-    : ctx(ctx)
-    , kind(ctx.mesh.kind[v])
-  {
-    const MutableTetMesh& mesh = ctx.mesh;
-    if (kind == VertexKind::Corner ||
-      (kind != VertexKind::Interior && ctx.options.keepInputBoundary))
-    {
-      movable = false;
-      return;
-    }
-    if (kind == VertexKind::Ridge)
-    {
-      for (int j : nbrs)
-      {
-        if (ctx.boundary.isRidgeEdge(v, j))
-        {
-          ridgeNbrs.push_back(j);
-        }
-      }
-      movable = ridgeNbrs.size() == 2;
-    }
-    else if (kind == VertexKind::Surface)
-    {
-      for (int t : ballV)
-      {
-        for (int i = 0; i < 4 && tag < 0; ++i)
-        {
-          if (mesh.tets[t][i] != v && mesh.faceTag[t][i] >= 0)
-          {
-            tag = mesh.faceTag[t][i];
-          }
-        }
-      }
-      movable = tag >= 0;
-    }
-  }
-  bool canMove() const { return movable; }
-  /// Ridge neighbours of a ridge vertex (the ends of its straight run).
-  const std::vector<int>& ridgeNeighbours() const { return ridgeNbrs; }
-  Vec3 apply(const Vec3& p) const
-  {
-    if (kind == VertexKind::Ridge)
-    {
-      return closestPointOnSegment(p, ctx.mesh.points[ridgeNbrs[0]], ctx.mesh.points[ridgeNbrs[1]]);
-    }
-    return kind == VertexKind::Surface ? ctx.boundary.projectToSurface(p, tag) : p;
-  }
-
-private:
-  AdaptContext& ctx;
-  VertexKind kind;
-  bool movable = true;
-  int tag = -1;
-  std::vector<int> ridgeNbrs;
-};
-
-/// Worst quality cubed of v's ball with v at p (metric m there); stops below `stop3`.
-double worstQualityCubed(AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p,
-  const Metric& m, double stop3, double* sum = nullptr)
-{
-  const double sd = std::sqrt(std::max(0.0, m.determinant()));
-  double worst3 = 1e300;
-  for (int t : ballV)
-  {
-    const double q3 = ctx.qualityCubed(ctx.mesh.tets[t], v, p, m, sd);
-    worst3 = std::min(worst3, q3);
-    if (worst3 <= stop3)
-    {
-      break;
-    }
-    if (sum)
-    {
-      *sum += std::cbrt(q3);
-    }
-  }
-  return worst3;
-}
-
-/// Moves v to p (metric m) and marks its ball changed.
-void moveVertex(
-  AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p, const Metric& m)
-{
-  MutableTetMesh& mesh = ctx.mesh;
-  mesh.points[v] = p;
-  mesh.setMetric(v, m);
-  for (int t : ballV)
-  {
-    mesh.qualityCache[t] = -1.0;
-  }
-  mesh.touchTets(ballV);
-}
 } // namespace
 
 bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)

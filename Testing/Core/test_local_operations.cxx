@@ -10,6 +10,7 @@
 #include "adapt/MeshOptimization.h"
 #include "adapt/Smoothing.h"
 #include "adapt/SpatialOrder.h"
+#include "adapt/WorstTetRepair.h"
 #include "metric/AnalyticMetric.h"
 
 #include <gtest/gtest.h>
@@ -449,4 +450,28 @@ TEST(Smoothing, LengthenEdgeMovesASurfacePointAwayFromTheRidgeOnItsFace)
   EXPECT_GT(f.ctx.edgeLength(s, r), before);
   EXPECT_LE(f.ctx.edgeLength(s, r), 0.7 + 1e-9);
   f.expectValid();
+}
+
+TEST(WorstTetRepair, RaisesTheWorstQualityOfADisplacedVertexAndKeepsCornersAndLengths)
+{
+  BoxFixture f;
+  const int v = f.interiorEdge()[0];
+  ASSERT_LT(flattenOneTetOf(f, v), 0.02) << "the fixture could not flatten a tet";
+  f.expectValid();
+  const double before = worstQuality(f);
+  // Length limits no move can keep (every edge would have to stay as it is): nothing moves.
+  const Vec3 displaced = f.mesh.points[v];
+  EXPECT_FALSE(raiseWorstQuality(f.ctx, v, EdgeLengthLimits{ 10.0, 0.0 }));
+  EXPECT_EQ(f.mesh.points[v], displaced);
+  EXPECT_GT(repairWorstTets(f.ctx, 0.4, EdgeLengthLimits{}), 0u);
+  EXPECT_GT(worstQuality(f), before + 0.2);
+  f.expectValid();
+  // Corners never move.
+  for (std::size_t w = 0; w < f.mesh.points.size(); ++w)
+  {
+    if (f.mesh.kind[w] == VertexKind::Corner)
+    {
+      EXPECT_FALSE(raiseWorstQuality(f.ctx, static_cast<int>(w), EdgeLengthLimits{}));
+    }
+  }
 }

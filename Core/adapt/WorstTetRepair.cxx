@@ -1,0 +1,126 @@
+#include "adapt/WorstTetRepair.h"
+
+#include "adapt/VertexMove.h"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace metricalign
+{
+
+namespace
+{
+/// Search steps (metric units), coarse to fine, and the improving moves allowed per step.
+constexpr double kSteps[] = { 0.3, 0.1, 0.03 };
+constexpr int kMovesPerStep = 8;
+} // namespace
+
+bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<int> ballV, nbrs;
+  mesh.ball(v, ballV);
+  if (ballV.empty())
+  {
+    return false;
+  }
+  mesh.neighboursFromBall(v, ballV, nbrs);
+  const MoveConstraint constraint(ctx, v, ballV, nbrs);
+  if (!constraint.canMove())
+  {
+    return false;
+  }
+  // No edge of v leaves the limits (or further than it was): the band is not traded away.
+  auto keepsLengths = [&](const Vec3& p, const Metric& m)
+  {
+    for (int j : nbrs)
+    {
+      const Vec3 d = mesh.points[j] - p;
+      if (!lengths.allowsChange(ctx.edgeLength(v, j), edgeLength(m, mesh.metrics[j], d)))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  Vec3 best = mesh.points[v];
+  Metric bestMetric = mesh.metrics[v];
+  double best3 = worstQualityCubed(ctx, v, ballV, best, bestMetric, -1.0);
+  const double start3 = best3;
+  for (double step : kSteps)
+  {
+    for (int move = 0; move < kMovesPerStep; ++move)
+    {
+      // The axes of the metric where the vertex is now: a step is `step` metric units.
+      const MetricEigen e = decompose(bestMetric);
+      const Vec3 h = e.sizes();
+      bool improved = false;
+      for (int k = 0; k < 6 && !improved; ++k)
+      {
+        const Vec3 d = (k % 2 == 0 ? 1.0 : -1.0) * step * h[k / 2] * e.R.col(k / 2);
+        const Vec3 p = constraint.apply(best + d);
+        const Metric m = ctx.metricAt(p);
+        if (!keepsLengths(p, m))
+        {
+          continue;
+        }
+        // A relative margin: no move on the rounding of the cube.
+        const double q3 = worstQualityCubed(ctx, v, ballV, p, m, best3 * (1.0 + 1e-6));
+        if (q3 > best3 * (1.0 + 1e-6))
+        {
+          best = p;
+          bestMetric = m;
+          best3 = q3;
+          improved = true;
+        }
+      }
+      if (!improved)
+      {
+        break;
+      }
+    }
+  }
+  if (!(best3 > start3))
+  {
+    return false;
+  }
+  moveVertex(ctx, v, ballV, best, bestMetric);
+  ++ctx.stats.smoothed;
+  return true;
+}
+
+std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::pair<double, int>> poor;
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  {
+    if (mesh.alive(t))
+    {
+      const double q = ctx.tetQuality(t);
+      if (q < qualityBelow)
+      {
+        poor.push_back({ q, t });
+      }
+    }
+  }
+  std::sort(poor.begin(), poor.end());
+  std::size_t moved = 0;
+  for (const auto& [q, t] : poor)
+  {
+    ctx.poll();
+    if (!mesh.alive(t) || ctx.tetQuality(t) > q)
+    {
+      continue; // already raised by a neighbour's move
+    }
+    const std::array<int, 4> vertices = mesh.tets[t];
+    for (int v : vertices)
+    {
+      moved += raiseWorstQuality(ctx, v, lengths) ? 1 : 0;
+    }
+  }
+  return moved;
+}
+
+} // namespace metricalign
