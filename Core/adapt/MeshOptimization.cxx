@@ -92,10 +92,10 @@ void touchedEdges(
   }
 }
 
-std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
+std::vector<std::pair<double, int>> tetsBelow(AdaptContext& ctx, double qualityBelow)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<std::pair<double, int>> slivers;
+  std::vector<std::pair<double, int>> below;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
     if (mesh.alive(t))
@@ -103,11 +103,18 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
       const double q = ctx.tetQuality(t);
       if (q < qualityBelow)
       {
-        slivers.push_back({ q, t });
+        below.push_back({ q, t });
       }
     }
   }
-  std::sort(slivers.begin(), slivers.end());
+  std::sort(below.begin(), below.end());
+  return below;
+}
+
+std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const std::vector<std::pair<double, int>> slivers = tetsBelow(ctx, qualityBelow);
   std::size_t removed = 0;
   for (const auto& [q, t] : slivers)
   {

@@ -9,6 +9,9 @@
 /// `smoothBelow`. Returns the number of topological changes (0: converged).
 #pragma once
 
+#include <utility>
+#include <vector>
+
 #include "adapt/AdaptContext.h"
 #include "adapt/EdgeLengthLimits.h"
 
@@ -48,6 +51,9 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
 /// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
 void touchedEdges(
   const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out);
+
+/// (quality, tet) of the live tets below `qualityBelow`, worst first (ties by tet id).
+std::vector<std::pair<double, int>> tetsBelow(AdaptContext& ctx, double qualityBelow);
 
 /// Removes an interior vertex of each tet below `qualityBelow` (worst first) by a collapse onto
 /// a neighbour (nearest first) whose new tets are all at least twice as good, at any edge

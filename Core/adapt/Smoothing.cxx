@@ -49,18 +49,14 @@ Vec3 idealApexTarget(const MutableTetMesh& mesh, int v, const std::vector<int>& 
 bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<int> ballV, nbrs;
-  mesh.ball(v, ballV);
-  if (ballV.empty())
+  const MoveSite site(ctx, v);
+  if (!site.movable())
   {
     return false;
   }
-  mesh.neighboursFromBall(v, ballV, nbrs);
-  const MoveConstraint constraint(ctx, v, ballV, nbrs);
-  if (!constraint.canMove())
-  {
-    return false;
-  }
+  const std::vector<int>& ballV = site.ball;
+  const std::vector<int>& nbrs = site.neighbours;
+  const MoveConstraint& constraint = site.constraint;
   double oldMin = 1e300, oldSum = 0.0;
   for (int t : ballV)
   {
@@ -140,14 +136,14 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
   {
     return false;
   }
-  std::vector<int> ballV, nbrs;
-  mesh.ball(v, ballV);
-  mesh.neighboursFromBall(v, ballV, nbrs);
-  const MoveConstraint constraint(ctx, v, ballV, nbrs);
-  if (ballV.empty() || !constraint.canMove())
+  const MoveSite site(ctx, v);
+  if (!site.movable())
   {
     return false;
   }
+  const std::vector<int>& ballV = site.ball;
+  const std::vector<int>& nbrs = site.neighbours;
+  const MoveConstraint& constraint = site.constraint;
   double oldMin = 1e300;
   for (int t : ballV)
   {

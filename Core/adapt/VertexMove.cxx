@@ -6,6 +6,30 @@
 namespace metricalign
 {
 
+namespace
+{
+std::vector<int> ballOf(MutableTetMesh& mesh, int v)
+{
+  std::vector<int> ball;
+  mesh.ball(v, ball);
+  return ball;
+}
+
+std::vector<int> neighboursOf(MutableTetMesh& mesh, int v, const std::vector<int>& ball)
+{
+  std::vector<int> neighbours;
+  mesh.neighboursFromBall(v, ball, neighbours);
+  return neighbours;
+}
+} // namespace
+
+MoveSite::MoveSite(AdaptContext& ctx, int v)
+  : ball(ballOf(ctx.mesh, v))
+  , neighbours(neighboursOf(ctx.mesh, v, ball))
+  , constraint(ctx, v, ball, neighbours)
+{
+}
+
 double worstQualityCubed(AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p,
   const Metric& m, double stop3, double* sum)
 {

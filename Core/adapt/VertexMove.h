@@ -75,6 +75,17 @@ private:
   std::vector<int> ridgeNbrs;
 };
 
+/// A vertex's ball, neighbours and move constraint, gathered once for a move attempt.
+struct MoveSite
+{
+  MoveSite(AdaptContext& ctx, int v);
+  std::vector<int> ball;
+  std::vector<int> neighbours;
+  MoveConstraint constraint;
+  /// It has a ball and its constraint lets it move.
+  bool movable() const { return !ball.empty() && constraint.canMove(); }
+};
+
 /// Worst quality cubed of v's ball with v at p (metric m there); stops once at or below
 /// `stop3`. With `sum`, adds the qualities (not cubed) of the tets it evaluated.
 double worstQualityCubed(AdaptContext& ctx, int v, const std::vector<int>& ballV, const Vec3& p,

@@ -1,5 +1,6 @@
 #include "adapt/WorstTetRepair.h"
 
+#include "adapt/MeshOptimization.h"
 #include "adapt/VertexMove.h"
 
 #include <algorithm>
@@ -19,18 +20,14 @@ constexpr int kMovesPerStep = 8;
 bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<int> ballV, nbrs;
-  mesh.ball(v, ballV);
-  if (ballV.empty())
+  const MoveSite site(ctx, v);
+  if (!site.movable())
   {
     return false;
   }
-  mesh.neighboursFromBall(v, ballV, nbrs);
-  const MoveConstraint constraint(ctx, v, ballV, nbrs);
-  if (!constraint.canMove())
-  {
-    return false;
-  }
+  const std::vector<int>& ballV = site.ball;
+  const std::vector<int>& nbrs = site.neighbours;
+  const MoveConstraint& constraint = site.constraint;
   // No edge of v leaves the limits (or further than it was): the band is not traded away.
   auto keepsLengths = [&](const Vec3& p, const Metric& m)
   {
@@ -93,19 +90,7 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
 std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<std::pair<double, int>> poor;
-  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
-  {
-    if (mesh.alive(t))
-    {
-      const double q = ctx.tetQuality(t);
-      if (q < qualityBelow)
-      {
-        poor.push_back({ q, t });
-      }
-    }
-  }
-  std::sort(poor.begin(), poor.end());
+  const std::vector<std::pair<double, int>> poor = tetsBelow(ctx, qualityBelow);
   std::size_t moved = 0;
   for (const auto& [q, t] : poor)
   {
