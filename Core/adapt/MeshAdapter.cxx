@@ -526,6 +526,7 @@ AdaptResult adaptMesh(
       reorderSpatially(ctx, kSpatialOrderMinTets);
       optimise(ctx, false, 0.8, 0.95);
     }
+    timer.begin("repair", 0.93);
     if (options.maxIterations > 0)
     {
       repairWorstTetsLast(ctx); // part of the optimisation: none when no cycle is asked for

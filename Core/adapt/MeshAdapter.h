@@ -14,6 +14,8 @@
 ///                 in band; options.refillLattice): the optimised mesh loses its interior
 ///                 points and the lattice grows again against the optimised surface;
 ///  "refill_optimisation"  the optimisation cycles again (maxIterations more at most);
+///  "repair"       the vertices of tets still below quality 0.4 move to raise their balls'
+///                 worst tet (WorstTetRepair.h; not with maxIterations 0);
 ///  "output"       compaction, own summary and the list of targets not met.
 /// The mesh is valid at every step (every new tet certainly positive). Deterministic.
 #pragma once

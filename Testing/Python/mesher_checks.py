@@ -18,7 +18,7 @@ from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
 TET_FACES = np.array([[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]])
 # Stages of the run summary (Core/adapt/MeshAdapter.h) and its count keys.
 SUMMARY_STAGES = ["check", "surface", "cleanup", "placement", "cleanup_after_placement", "optimisation",
-                  "refill", "refill_optimisation", "output"]
+                  "refill", "refill_optimisation", "repair", "output"]
 SUMMARY_KEYS = ["seconds", "input_vertices", "input_tets", "vertices", "tets", "inserted",
                 "split", "collapsed", "swapped", "smoothed", "ridge_edges", "corners",
                 "iterations", "predicted_tets", "edges_in_band", "quality_min", "quality_mean",
