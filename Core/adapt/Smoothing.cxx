@@ -141,11 +141,8 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
   {
     return false;
   }
-  const std::vector<int>& ballV = site.ball;
-  const std::vector<int>& nbrs = site.neighbours;
-  const MoveConstraint& constraint = site.constraint;
   double oldMin = 1e300;
-  for (int t : ballV)
+  for (int t : site.ball)
   {
     oldMin = std::min(oldMin, ctx.tetQuality(t));
   }
@@ -155,7 +152,7 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
   const Vec3 away = x - mesh.points[other];
   for (double w : { 1.0, 0.5, 0.25 })
   {
-    const Vec3 p = constraint.apply(x + w * (target / l - 1.0) * away);
+    const Vec3 p = site.constraint.apply(x + w * (target / l - 1.0) * away);
     const Metric m = ctx.metricAt(p);
     const double after = edgeLength(m, mesh.metrics[other], mesh.points[other] - p);
     if (!(after > l))
@@ -166,13 +163,13 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
     // lengthens as well, by the collapse's longest edge, was measured worse: cube-linear
     // orthogonal min Q 0.36 -> 0.13, twist coarsening 0.18 -> 0.12.)
     bool shortens = false;
-    for (int j : nbrs)
+    for (int j : site.neighbours)
     {
       shortens = shortens || (j != other && edgeLength(m, mesh.metrics[j], mesh.points[j] - p) < l);
     }
-    if (!shortens && worstQualityCubed(ctx, v, ballV, p, m, floor3) > floor3)
+    if (!shortens && worstQualityCubed(ctx, v, site.ball, p, m, floor3) > floor3)
     {
-      moveVertex(ctx, v, ballV, p, m);
+      moveVertex(ctx, v, site.ball, p, m);
       ++ctx.stats.smoothed;
       return true;
     }

@@ -25,13 +25,10 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
   {
     return false;
   }
-  const std::vector<int>& ballV = site.ball;
-  const std::vector<int>& nbrs = site.neighbours;
-  const MoveConstraint& constraint = site.constraint;
   // No edge of v leaves the limits (or further than it was): the band is not traded away.
   auto keepsLengths = [&](const Vec3& p, const Metric& m)
   {
-    for (int j : nbrs)
+    for (int j : site.neighbours)
     {
       const Vec3 d = mesh.points[j] - p;
       if (!lengths.allowsChange(ctx.edgeLength(v, j), edgeLength(m, mesh.metrics[j], d)))
@@ -43,7 +40,7 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
   };
   Vec3 best = mesh.points[v];
   Metric bestMetric = mesh.metrics[v];
-  double best3 = worstQualityCubed(ctx, v, ballV, best, bestMetric, -1.0);
+  double best3 = worstQualityCubed(ctx, v, site.ball, best, bestMetric, -1.0);
   const double start3 = best3;
   for (double step : kSteps)
   {
@@ -56,14 +53,14 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
       for (int k = 0; k < 6 && !improved; ++k)
       {
         const Vec3 d = (k % 2 == 0 ? 1.0 : -1.0) * step * h[k / 2] * e.R.col(k / 2);
-        const Vec3 p = constraint.apply(best + d);
+        const Vec3 p = site.constraint.apply(best + d);
         const Metric m = ctx.metricAt(p);
         if (!keepsLengths(p, m))
         {
           continue;
         }
         // A relative margin: no move on the rounding of the cube.
-        const double q3 = worstQualityCubed(ctx, v, ballV, p, m, best3 * (1.0 + 1e-6));
+        const double q3 = worstQualityCubed(ctx, v, site.ball, p, m, best3 * (1.0 + 1e-6));
         if (q3 > best3 * (1.0 + 1e-6))
         {
           best = p;
@@ -82,7 +79,7 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
   {
     return false;
   }
-  moveVertex(ctx, v, ballV, best, bestMetric);
+  moveVertex(ctx, v, site.ball, best, bestMetric);
   ++ctx.stats.smoothed;
   return true;
 }

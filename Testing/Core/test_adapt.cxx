@@ -77,7 +77,8 @@ TEST(AdaptPlacement, StandardPointIsTheIdealUnitTetApex)
   // plane z = 0 is sqrt(2/3) * 0.1 above its centroid, on the inside.
   const double h = 0.1;
   const Metric m = Metric::isotropic(h);
-  const std::array<Vec3, 3> f{ { Vec3(0, 0, 0), Vec3(h, 0, 0), Vec3(0.5 * h, std::sqrt(0.75) * h, 0) } };
+  const std::array<Vec3, 3> f{ { Vec3(0, 0, 0), Vec3(h, 0, 0),
+    Vec3(0.5 * h, std::sqrt(0.75) * h, 0) } };
   Vec3 p;
   ASSERT_TRUE(facePlacement(f, Vec3(0, 0, 1), m, false, p));
   const Vec3 g = (f[0] + f[1] + f[2]) / 3.0;
@@ -145,7 +146,8 @@ TEST(Adapt, CubeIsValidBoundaryOnSurfaceCornersKept)
 {
   const testmesh::Mesh cube = testmesh::box(3, 3, 3);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.15, 0.15);
-  for (PointPlacement p : { PointPlacement::Standard, PointPlacement::Aligned, PointPlacement::Orthogonal })
+  for (PointPlacement p :
+    { PointPlacement::Standard, PointPlacement::Aligned, PointPlacement::Orthogonal })
   {
     const AdaptResult r = run(cube, metric, p);
     expectValid(r, 1.0);
@@ -177,7 +179,8 @@ TEST(Adapt, CubeIsValidBoundaryOnSurfaceCornersKept)
       {
         int onFaces = 0;
         for (int k = 0; k < 3; ++k)
-          onFaces += (std::abs(r.points[v][k]) < 1e-12 || std::abs(r.points[v][k] - 1) < 1e-12) ? 1 : 0;
+          onFaces +=
+            (std::abs(r.points[v][k]) < 1e-12 || std::abs(r.points[v][k] - 1) < 1e-12) ? 1 : 0;
         EXPECT_GE(onFaces, 2);
       }
       if (r.pointKind[v] >= 1)
@@ -190,14 +193,14 @@ TEST(Adapt, CubeIsValidBoundaryOnSurfaceCornersKept)
 TEST(Adapt, LShapeIsValidAndKeepsItsTwelveCorners)
 {
   // 2x2x1 cells minus one: an L-shaped prism with 12 corners (two of them on the reflex edge).
-  const testmesh::Mesh l = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.5),
-    [](int i, int j, int) { return !(i == 1 && j == 1); });
+  const testmesh::Mesh l = testmesh::box(
+    2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 0.5), [](int i, int j, int) { return !(i == 1 && j == 1); });
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.12, 0.12);
   const AdaptResult r = run(l, metric, PointPlacement::Orthogonal);
   expectValid(r, 0.375);
   EXPECT_EQ(r.stats.corners, 12u);
-  for (const Vec3& c : { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0.5, 0), Vec3(0.5, 0.5, 0), Vec3(0.5, 1, 0),
-         Vec3(0, 1, 0), Vec3(0.5, 0.5, 0.5), Vec3(1, 0.5, 0.5), Vec3(0, 1, 0.5) })
+  for (const Vec3& c : { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0.5, 0), Vec3(0.5, 0.5, 0),
+         Vec3(0.5, 1, 0), Vec3(0, 1, 0), Vec3(0.5, 0.5, 0.5), Vec3(1, 0.5, 0.5), Vec3(0, 1, 0.5) })
     EXPECT_TRUE(hasPoint(r, c)) << c.transpose();
 }
 
@@ -207,7 +210,8 @@ TEST(Adapt, RegionsKeepTheirInterface)
   std::vector<int> regions;
   for (const auto& t : cube.tets)
   {
-    const double cx = 0.25 * (cube.points[t[0]][0] + cube.points[t[1]][0] + cube.points[t[2]][0] + cube.points[t[3]][0]);
+    const double cx = 0.25 *
+      (cube.points[t[0]][0] + cube.points[t[1]][0] + cube.points[t[2]][0] + cube.points[t[3]][0]);
     regions.push_back(cx < 0.5 ? 1 : 2);
   }
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.15, 0.15);
@@ -248,8 +252,8 @@ TEST(Adapt, RegionsKeepTheirInterface)
 TEST(Adapt, TwoCubesSharingAnEdgeStayValid)
 {
   // Non-manifold boundary: the cubes [0,1]^2x[0,1] and [1,2]^2x[0,1] share the edge x=y=1.
-  const testmesh::Mesh m = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(2, 2, 1),
-    [](int i, int j, int) { return i == j; });
+  const testmesh::Mesh m =
+    testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(2, 2, 1), [](int i, int j, int) { return i == j; });
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.25, 0.25);
   const AdaptResult r = run(m, metric, PointPlacement::Standard);
   expectValid(r, 2.0);
@@ -288,8 +292,8 @@ double minPointDistance(const AdaptResult& r)
 TEST(Adapt, NonManifoldEdgeHasNoFlatTetsNorDuplicatePoints)
 {
   // Two cubes sharing the edge x=y=1, on a 2-per-unit Kuhn grid (as the pvpython test).
-  const testmesh::Mesh m = testmesh::box(4, 4, 2, Vec3(0, 0, 0), Vec3(2, 2, 1),
-    [](int i, int j, int) { return i / 2 == j / 2; });
+  const testmesh::Mesh m = testmesh::box(
+    4, 4, 2, Vec3(0, 0, 0), Vec3(2, 2, 1), [](int i, int j, int) { return i / 2 == j / 2; });
   for (double h : { 0.2, 0.1 })
   {
     const AnalyticMetric metric(AnalyticMetricKind::Uniform, h, h);
@@ -328,8 +332,8 @@ testmesh::Mesh facetedCylinder(int sides)
     {
       const int c = k * perLayer + sides, a = k * perLayer + i, b = k * perLayer + (i + 1) % sides;
       const int c1 = c + perLayer, a1 = a + perLayer, b1 = b + perLayer;
-      for (std::array<int, 4> t : { std::array<int, 4>{ { c, a, b, c1 } }, std::array<int, 4>{ { a, b, c1, a1 } },
-             std::array<int, 4>{ { b, c1, a1, b1 } } })
+      for (std::array<int, 4> t : { std::array<int, 4>{ { c, a, b, c1 } },
+             std::array<int, 4>{ { a, b, c1, a1 } }, std::array<int, 4>{ { b, c1, a1, b1 } } })
       {
         if (tetVolume(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) < 0)
         {
@@ -358,7 +362,8 @@ TEST(Adapt, FacetedCylinderKeepsItsRimPolylines)
     // The side facets meet at 15 degree folds that are not ridges: chords across them may
     // lose some volume (0.23% Standard, 0.12% Orthogonal measured; 0.52% before boundary
     // collapses were refused from changing the volume); the rims are checked exactly below.
-    EXPECT_NEAR(v.volume, volume, 5e-3 * volume) << (placement == PointPlacement::Standard ? "Standard" : "Orthogonal");
+    EXPECT_NEAR(v.volume, volume, 5e-3 * volume)
+      << (placement == PointPlacement::Standard ? "Standard" : "Orthogonal");
     EXPECT_GT(minRelativeVolume(r), 1e-12);
     // Every rim vertex (where the rim turns) is kept exactly.
     for (const Vec3& p : m.points)
@@ -390,7 +395,8 @@ TEST(Adapt, OrthogonalAlignsMoreThanStandard)
 {
   const testmesh::Mesh box = testmesh::box(5, 5, 5);
   const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.02, 0.1);
-  auto aligned = [&](PointPlacement p) {
+  auto aligned = [&](PointPlacement p)
+  {
     const AdaptResult r = run(box, metric, p);
     EXPECT_TRUE(r.ok);
     std::vector<Metric> m;
@@ -473,12 +479,7 @@ TEST(Adapt, RejectsInvertedInputWithAMessage)
   testmesh::Mesh box = testmesh::box(2, 2, 2);
   std::swap(box.tets[3][0], box.tets[3][1]);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.2, 0.2);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &metric;
-  NullProgress np;
-  const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
+  const AdaptResult r = run(box, metric, PointPlacement::Orthogonal);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("tet 3"), std::string::npos) << r.message;
 }
@@ -502,19 +503,11 @@ TEST(Adapt, RejectsATangledInputWhoseFoldedCellsWereReoriented)
   }
   ASSERT_GT(folded, 0u);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.2, 0.2);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &metric;
-  NullProgress np;
-  const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
+  const AdaptResult r = run(box, metric, PointPlacement::Orthogonal);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.message.find("overlap"), std::string::npos) << r.message;
   // The untangled box is accepted.
-  const testmesh::Mesh clean = testmesh::box(2, 2, 2);
-  in.points = &clean.points;
-  in.tets = &clean.tets;
-  EXPECT_TRUE(adaptMesh(in, AdaptOptions(), np).ok);
+  EXPECT_TRUE(run(testmesh::box(2, 2, 2), metric, PointPlacement::Orthogonal).ok);
 }
 
 TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
@@ -526,7 +519,10 @@ TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
   class Aniso final : public MetricField
   {
   public:
-    Metric evaluate(const Vec3&, int*) const override { return Metric(1.0 / (0.3 * 0.3), 1.0 / (0.3 * 0.3), 1.0 / (3e-6 * 3e-6), 0, 0, 0); }
+    Metric evaluate(const Vec3&, int*) const override
+    {
+      return Metric(1.0 / (0.3 * 0.3), 1.0 / (0.3 * 0.3), 1.0 / (3e-6 * 3e-6), 0, 0, 0);
+    }
   };
   const Aniso aniso;
   const testmesh::Mesh thin = testmesh::box(2, 2, 1, Vec3(0, 0, 0), Vec3(1, 1, 1e-5));

@@ -81,6 +81,18 @@ struct SliverFixture
   }
 
   /// Area per tag of the boundary.
+  /// Each tag's boundary area is what it was (within 0.1%), and no tag appeared or vanished.
+  void expectAreasKept(const std::map<int, double>& before) const
+  {
+    const std::map<int, double> after = areaByTag();
+    ASSERT_EQ(after.size(), before.size());
+    for (const auto& [tag, a] : before)
+    {
+      ASSERT_EQ(after.count(tag), 1u);
+      EXPECT_NEAR(after.at(tag), a, 1e-3 * a) << "tag " << tag;
+    }
+  }
+
   std::map<int, double> areaByTag() const
   {
     std::map<int, double> out;
@@ -135,7 +147,9 @@ struct SliverFixture
       if (mesh.alive(t))
       {
         const auto& v = mesh.tets[t];
-        EXPECT_GT(orient3dSign(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]), 0);
+        EXPECT_GT(
+          orient3dSign(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]),
+          0);
       }
     }
     for (const auto& [f, tag] : boundaryFaces())
@@ -162,7 +176,8 @@ enum : int
 };
 SliverFixture ridgeSliver()
 {
-  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(0.5, -0.003, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.1), Vec3(0.5, 0, 1) };
+  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(0.5, -0.003, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.1),
+    Vec3(0.5, 0, 1) };
   return SliverFixture(p, { { { R0, R1, R2, T } }, { { R0, R2, S, T } } });
 }
 } // namespace
@@ -204,13 +219,7 @@ TEST(BoundarySlivers, FlipRemovesTheRidgeSliverAndKeepsTheRidge)
   EXPECT_EQ(shell.size(), 2u) << "replaced by the edge from the ridge vertex to the far apex";
   EXPECT_EQ(f.boundaryFaces().size(), 6u);
   // The base moved by less than the sliver's thickness: its area within 0.1%, tags the same.
-  const auto areaAfter = f.areaByTag();
-  ASSERT_EQ(areaAfter.size(), areaBefore.size());
-  for (const auto& [tag, a] : areaBefore)
-  {
-    ASSERT_EQ(areaAfter.count(tag), 1u);
-    EXPECT_NEAR(areaAfter.at(tag), a, 1e-3 * a) << "tag " << tag;
-  }
+  f.expectAreasKept(areaBefore);
   f.expectValid(ridges);
 }
 
@@ -239,7 +248,8 @@ enum : int
 };
 SliverFixture roofSliver()
 {
-  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.005), Vec3(0.5, -1, 0.005), Vec3(0.5, 0, 1) };
+  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.005),
+    Vec3(0.5, -1, 0.005), Vec3(0.5, 0, 1) };
   return SliverFixture(p, { { { A, B, P, M } }, { { A, P, M, C } }, { { B, P, M, C } } });
 }
 } // namespace
@@ -264,20 +274,15 @@ TEST(BoundarySlivers, PeelRemovesATetLyingOnTwoFacesOfOnePatch)
   ASSERT_EQ(faces.count(sortedKey(A, P, M)), 1u);
   ASSERT_EQ(faces.count(sortedKey(B, P, M)), 1u);
   EXPECT_EQ(faces.at(sortedKey(A, P, M)), faces.at(sortedKey(B, P, M)));
-  const auto areaAfter = f.areaByTag();
-  ASSERT_EQ(areaAfter.size(), areaBefore.size());
-  for (const auto& [tag, a] : areaBefore)
-  {
-    ASSERT_EQ(areaAfter.count(tag), 1u);
-    EXPECT_NEAR(areaAfter.at(tag), a, 1e-3 * a) << "tag " << tag;
-  }
+  f.expectAreasKept(areaBefore);
   f.expectValid(ridges);
 }
 
 TEST(BoundarySlivers, PeelRefusedWhenTheRoofIsAFold)
 {
   // Raised to 0.2 the tet is 20% of the edge thick: removing it would cut the surface.
-  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.2), Vec3(0.5, -1, 0.2), Vec3(0.5, 0, 1) };
+  const std::vector<Vec3> p{ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0.5, 1, 0.2), Vec3(0.5, -1, 0.2),
+    Vec3(0.5, 0, 1) };
   SliverFixture f(p, { { { A, B, P, M } }, { { A, P, M, C } }, { { B, P, M, C } } });
   ASSERT_FALSE(f.boundary.isRidgeEdge(A, B));
   int t = -1;
