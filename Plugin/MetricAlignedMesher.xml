@@ -53,7 +53,10 @@
           right-angle placement along the principal directions, giving quasi-structured,
           metric-aligned elements; where the lattice cannot grow (a mesh whose points are all
           on its surface, as Delaunay 3D makes), the standard front completes the fill and the
-          summary's "placement_used" says so. When the input is far from the metric (under
+          summary's "placement_used" says so. Where a straight lattice's rows meet a wall at
+          a right angle, the wall's surface points move onto the rows' traces (summary
+          "wall_traces"), so that the tets against the wall get right corners too. When the
+          input is far from the metric (under
           75% of its edges in band), the lattice is grown twice: the second time into the
           optimised first result emptied of its interior points, against its optimised
           surface (summary "lattice_refilled"; the second fill is more regular, for up to

@@ -51,12 +51,18 @@ public:
   /// orthogonal placement gives alternate lattice points a small weight so that each lattice
   /// cell splits into four right-corner tets and one regular tet. Missing entries are 0.
   std::vector<double> weight;
-  double weightOf(int v) const { return static_cast<std::size_t>(v) < weight.size() ? weight[v] : 0.0; }
+  double weightOf(int v) const
+  {
+    return static_cast<std::size_t>(v) < weight.size() ? weight[v] : 0.0;
+  }
 
   /// Set while lattice nodes are inserted: their cavities shrink by one offending tet per
   /// round for longer before removing all of them at once (CavityInsertion.cxx), because a
   /// cavity shrunk by many tets at once leaves lattice cells without their right angles.
   bool latticeCavities = false;
+  /// Seed points of the first lattice (one per connected component): a second fill grows from
+  /// them, so that its rows meet the walls at the traces the first fill put surface points on.
+  std::vector<Vec3> latticeSeeds;
 
   /// Work-queue marks of the optimisation: mesh.changeClock when each sweep last collected
   /// its candidates (0: never, so the first sweep visits everything). A later sweep only
@@ -95,8 +101,10 @@ public:
   /// Q^3 (no cube root): a monotone surrogate where only comparisons matter.
   double qualityCubed(const std::array<int, 4>& v) const;
   /// Same, with vertex `moved` at position p with metric m (for trial moves).
-  double quality(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
-  double qualityCubed(const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
+  double quality(
+    const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
+  double qualityCubed(
+    const std::array<int, 4>& v, int moved, const Vec3& p, const Metric& m, double sqrtDetM) const;
   /// Mean ratio from explicit positions/metrics.
   static double quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
     const std::array<double, 4>& sqrtDet);

@@ -61,6 +61,7 @@ std::string AdaptStats::toJson() const
     << ",\"placement_used\":" << quoted(placementUsed)
     << ",\"lattice_flood\":" << (pointLocalFlood ? "true" : "false")
     << ",\"lattice_refilled\":" << (latticeRefilled ? "true" : "false")
+    << ",\"wall_traces\":" << wallTraces
     << ",\"input_points_kept\":" << (inputPointsKept ? "true" : "false")
     << ",\"input_edges_in_band\":" << inputEdgesInBand
     << ",\"input_quality_min\":" << inputMinQuality << ",\"input_aligned\":" << inputAligned

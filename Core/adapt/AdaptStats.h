@@ -28,6 +28,9 @@ struct AdaptStats
   bool pointLocalFlood = false;
   /// The orthogonal lattice was grown a second time (MeshAdapter.h, "refill").
   bool latticeRefilled = false;
+  /// Surface points moved onto the wall traces of the straight lattice (LatticeWallTraces.h),
+  /// summed over the fills.
+  std::size_t wallTraces = 0;
   /// The input's interior points were kept and adapted in place (no placement ran); then
   /// placementUsed is "input". Input conformity as measured before adapting (InputConformity.h;
   /// inputAligned -1 when not measured).

@@ -1,13 +1,16 @@
 #include "adapt/LatticePlacement.h"
 
 #include "adapt/CavityInsertion.h"
+#include "adapt/LatticeWallTraces.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/PointPlacement.h"
+#include "adapt/Predicates.h"
 
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <unordered_map>
 
 namespace metricalign
 {
@@ -60,6 +63,11 @@ constexpr double kWalkTieRatio = 1.05;
 constexpr int kCoarsestLevel = 16;
 /// Amplitude of the deterministic jitter of lattice nodes, in lattice steps.
 constexpr double kJitter = 0.002;
+/// Shortest gap (steps) between a wall that a row meets at a right angle and the row's last
+/// node: its wall cells then have edges normal to the wall of 0.7-1.7 steps (0.56-1.36 metric
+/// units at the default spacing). Measured on cube-linear orthogonal pass 1 from 8^3-20^3 box
+/// inputs: 0.5 gave 50.0-59.9% right-corner tets, 0.7 54.7-61.3%, for 0.4-1.4% of the band.
+constexpr double kWallClearanceSteps = 0.7;
 
 /// Deterministic pseudo-random number in [-1, 1) from lattice indices and an axis.
 double latticeHash(const std::array<int, 3>& ix, int axis)
@@ -224,7 +232,8 @@ struct LatticePlan
   std::vector<int> steps;
   std::vector<std::array<int, 3>> index;
   std::vector<int> order;
-  bool straight = true; ///< the principal frame stays within kMaxSheetTurnDeg over the sheet
+  bool straight = true;       ///< the principal frame stays within kMaxSheetTurnDeg over the sheet
+  std::vector<char> nearWall; ///< refused: a wall its row meets is nearer than the clearance
 };
 
 /// Largest turn (deg) of the smallest-size direction over a seed's sheet for the lattice to
@@ -304,6 +313,67 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
     seedTets.push_back(best);
   }
   return seedTets;
+}
+
+/// A live tet containing p (closed), by a scan: a walk cannot cross between components.
+int containingTet(const MutableTetMesh& mesh, const Vec3& p)
+{
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  {
+    if (!mesh.alive(t))
+    {
+      continue;
+    }
+    const auto& v = mesh.tets[t];
+    bool inside = true;
+    for (int i = 0; i < 4 && inside; ++i)
+    {
+      std::array<Vec3, 4> q{ { mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]],
+        mesh.points[v[3]] } };
+      q[i] = p;
+      inside = orient3dSign(q[0], q[1], q[2], q[3]) >= 0;
+    }
+    if (inside)
+    {
+      return t;
+    }
+  }
+  return -1;
+}
+
+/// The seed tets of a lattice: those containing the first lattice's seeds when there was one
+/// (a second fill), else seedTetsOf, whose centroids become the seeds (ctx.latticeSeeds, one
+/// per returned tet).
+std::vector<int> latticeSeedTets(AdaptContext& ctx)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<int> tets;
+  for (const Vec3& p : ctx.latticeSeeds)
+  {
+    const int t = containingTet(mesh, p);
+    if (t < 0)
+    {
+      tets.clear();
+      break;
+    }
+    tets.push_back(t);
+  }
+  if (!tets.empty())
+  {
+    return tets;
+  }
+  tets = seedTetsOf(ctx);
+  ctx.latticeSeeds.clear();
+  for (int t : tets)
+  {
+    Vec3 g = Vec3::Zero();
+    for (int v : mesh.tets[t])
+    {
+      g += 0.25 * mesh.points[v];
+    }
+    ctx.latticeSeeds.push_back(g);
+  }
+  return tets;
 }
 
 /// Principal frames carried by the flood's points (indexed by vertex id; empty: none yet).
@@ -439,15 +509,10 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::deque<int> front;
-  for (int t : seedTets)
+  for (std::size_t k = 0; k < seedTets.size(); ++k)
   {
-    Vec3 g = Vec3::Zero();
-    for (int v : mesh.tets[t])
-    {
-      g += 0.25 * mesh.points[v];
-    }
     int pv = -1;
-    if (insertPoint(ctx, g, t, 0.0, &pv) == InsertStatus::Inserted)
+    if (insertPoint(ctx, ctx.latticeSeeds[k], seedTets[k], 0.0, &pv) == InsertStatus::Inserted)
     {
       front.push_back(pv);
     }
@@ -515,7 +580,7 @@ std::size_t placeLattice(AdaptContext& ctx)
   // (seeds at every boundary point would grow lattices at incommensurate offsets that
   // collide). The seed is the centroid of the component's tet of densest metric, so the
   // lattice is regular where the metric asks for most points.
-  const std::vector<int> seedTets = seedTetsOf(ctx);
+  const std::vector<int> seedTets = latticeSeedTets(ctx);
   std::deque<int> front;
   const double s = ctx.options.orthogonalSpacing;
   const double minDist = ctx.options.minPointDistance * s;
@@ -595,16 +660,12 @@ std::size_t placeLattice(AdaptContext& ctx)
   // drift against each other and the dense direction is followed exactly. The nodes are
   // inserted in order of lattice distance from the seed (a growing 3-D block: a flat sheet
   // of points alone is a degenerate Delaunay configuration), each from its parent's tet.
-  auto planLattice = [&](int seedTet)
+  auto planLattice = [&](int seedTet, const Vec3& seedPoint)
   {
     LatticePlan plan;
     LatticeNode seed;
     seed.tet = lastTet = seedTet;
-    seed.p = Vec3::Zero();
-    for (int v : mesh.tets[seedTet])
-    {
-      seed.p += 0.25 * mesh.points[v];
-    }
+    seed.p = seedPoint;
     seed.e = seedFrame(ctx.metricAt(seed.p));
     const std::size_t cap =
       ctx.maxVertices > mesh.points.size() ? ctx.maxVertices - mesh.points.size() : 0;
@@ -674,6 +735,98 @@ std::size_t placeLattice(AdaptContext& ctx)
       });
     return plan;
   };
+  // The last nodes before a wall, one ray per missing lattice neighbour (LatticeWallTraces.h),
+  // with the node (and its predecessor on the other side, -1 if none) each starts from.
+  struct NodeRay
+  {
+    LatticeRay ray;
+    int node = -1;
+    int before = -1;
+  };
+  auto wallRays = [&](const LatticePlan& plan)
+  {
+    const std::vector<LatticeNode>& nodes = plan.nodes;
+    auto key = [](const std::array<int, 3>& ix)
+    {
+      auto part = [](int i) { return static_cast<std::uint64_t>(i + (1 << 20)) & 0x1fffffu; };
+      return (part(ix[0]) << 42) | (part(ix[1]) << 21) | part(ix[2]);
+    };
+    std::vector<char> kept(nodes.size(), 0);
+    std::unordered_map<std::uint64_t, int> byIndex;
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+    {
+      const LatticeNode& node = nodes[n];
+      const int at = locatePoint(mesh, node.p, liveStart(node));
+      kept[n] = !plan.nearWall[n] && at >= 0 &&
+        boundaryClearance(mesh, node.p, ctx.metricAt(node.p), at) >= 0.5 * s;
+      byIndex.emplace(key(plan.index[n]), static_cast<int>(n));
+    }
+    auto keptAt = [&](const std::array<int, 3>& ix)
+    {
+      const auto it = byIndex.find(key(ix));
+      return it != byIndex.end() && kept[it->second] ? it->second : -1;
+    };
+    std::vector<NodeRay> rays;
+    for (std::size_t n = 0; n < nodes.size(); ++n)
+    {
+      for (int k = 0; k < 6 && kept[n]; ++k)
+      {
+        const int sign = k % 2 == 0 ? 1 : -1;
+        std::array<int, 3> ix = plan.index[n];
+        ix[k / 2] += sign;
+        if (keptAt(ix) >= 0)
+        {
+          continue;
+        }
+        NodeRay r;
+        r.node = static_cast<int>(n);
+        ix[k / 2] -= 2 * sign;
+        r.before = keptAt(ix);
+        r.ray.from = nodes[n].p;
+        r.ray.direction = sign * nodes[n].e[k / 2].normalized();
+        r.ray.tet = locatePoint(mesh, r.ray.from, liveStart(nodes[n]));
+        r.ray.weight = nodes[n].parity == 1 ? heavy : 0.0;
+        if (r.ray.tet >= 0)
+        {
+          rays.push_back(r);
+        }
+      }
+    }
+    return rays;
+  };
+  // A node whose row meets a wall (at a right angle, LatticeWallTraces.h) nearer than the
+  // clearance is refused; its predecessor becomes the row's last node, and so on.
+  auto refuseNodesNearWalls = [&](LatticePlan& plan)
+  {
+    for (int round = 0; round < 4; ++round)
+    {
+      bool changed = false;
+      for (const NodeRay& r : wallRays(plan))
+      {
+        const WallTrace trace = traceOnWall(ctx, r.ray, s);
+        if (trace.found && trace.steps < kWallClearanceSteps)
+        {
+          plan.nearWall[r.node] = 1;
+          changed = true;
+        }
+      }
+      if (!changed)
+      {
+        break;
+      }
+    }
+  };
+  auto snapWalls = [&](LatticePlan& plan)
+  {
+    plan.nearWall.assign(plan.nodes.size(), 0);
+    refuseNodesNearWalls(plan);
+    std::vector<LatticeRay> rays;
+    for (const NodeRay& r : wallRays(plan))
+    {
+      rays.push_back(r.ray);
+    }
+    ctx.stats.wallTraces += snapSurfaceToWallTraces(ctx, rays, s);
+  };
   auto insertPlan = [&](LatticePlan& plan)
   {
     std::vector<LatticeNode>& nodes = plan.nodes;
@@ -701,7 +854,7 @@ std::size_t placeLattice(AdaptContext& ctx)
       // A node closer to the boundary than half a step would only make flat tets against it
       // (the boundary surface is not on the lattice).
       const int at = locatePoint(mesh, node.p, liveStart(node));
-      if (at >= 0 && boundaryClearance(mesh, node.p, m, at) < 0.5 * s)
+      if (plan.nearWall[n] || (at >= 0 && boundaryClearance(mesh, node.p, m, at) < 0.5 * s))
       {
         countInsertStatus(ctx.stats, InsertStatus::TooClose);
         return InsertStatus::TooClose;
@@ -709,6 +862,7 @@ std::size_t placeLattice(AdaptContext& ctx)
       node.tet = at >= 0 ? at : node.tet;
       return tryInsert(node);
     };
+    snapWalls(plan);
     int level = order.empty() ? 0 : coarseness(index[order.front()]);
     for (int n : order)
     {
@@ -743,9 +897,9 @@ std::size_t placeLattice(AdaptContext& ctx)
   // curvilinear cells into right-corner tets (measured on polar-1: fewer aligned edges and
   // more edges out of band than the point-local flood), so such metrics keep the flood.
   std::vector<LatticePlan> plans;
-  for (int t : seedTets)
+  for (std::size_t k = 0; k < seedTets.size(); ++k)
   {
-    plans.push_back(planLattice(t));
+    plans.push_back(planLattice(seedTets[k], ctx.latticeSeeds[k]));
     if (!plans.back().straight)
     {
       return placeFlood(ctx, seedTets);

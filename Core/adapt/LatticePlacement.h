@@ -17,7 +17,11 @@
 ///   input's interior points are removed between levels.
 /// - Frames that turn by more than 10 deg over the sheet (curved layers, e.g. polar-1): the
 ///   point-local flood, each point proposing x +- s h_k e_k along its own principal axes.
-/// Then tets with an edge > 4 re-seed a point-local flood. Deterministic.
+///   Before insertion, nodes whose row meets a wall at a right angle nearer than 0.7 steps
+///   are refused, and the wall's surface points move onto the rows' traces
+///   (LatticeWallTraces.h), so that the wall layer splits into right-corner tets too.
+/// Then tets with an edge > 4 re-seed a point-local flood. A second fill (MeshAdapter.h,
+/// "refill") grows from the first fill's seeds, so its traces are the first's. Deterministic.
 #pragma once
 
 #include "adapt/AdaptContext.h"

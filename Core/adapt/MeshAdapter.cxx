@@ -84,6 +84,8 @@ constexpr int kSliverRemovalFromCycle = 2;
 constexpr double kRefillBelowInputBand = 0.75;
 /// A lattice's own edge-length target: it trades the band for right angles by design.
 constexpr EdgeLengthLimits kLatticeLengths{ 0.4, 2.5 };
+/// Worst tet a last-resort collapse of a lattice edge shorter than kLatticeLengths may leave.
+constexpr double kLastResortFloorQuality = 0.1;
 /// Tets below this quality after the last stage get the worst-tet repair. Over the Core
 /// benchmark (h0=0.001, 2 passes), 8^3-16^3 box inputs and the geometry sweep (20 runs) the
 /// worst tet rose in 15 (cube-linear orthogonal 0.355 -> 0.401, annulus orthogonal 0.310 ->
@@ -341,6 +343,10 @@ void repairWorstTetsLast(AdaptContext& ctx)
   const EdgeLengthLimits limits = meshIsLattice(ctx.stats, ctx.options)
     ? kLatticeLengths
     : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
+  if (meshIsLattice(ctx.stats, ctx.options))
+  {
+    removeEdgesShorterThan(ctx, kLatticeLengths, kLastResortFloorQuality);
+  }
   if (repairWorstTets(ctx, kRepairBelowQuality, limits) > 0)
   {
     reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);

@@ -14,8 +14,10 @@
 ///                 in band; options.refillLattice): the optimised mesh loses its interior
 ///                 points and the lattice grows again against the optimised surface;
 ///  "refill_optimisation"  the optimisation cycles again (maxIterations more at most);
-///  "repair"       the vertices of tets still below quality 0.4 move to raise their balls'
-///                 worst tet (WorstTetRepair.h; not with maxIterations 0);
+///  "repair"       lattice edges still under 0.4 are lengthened or collapsed (last resort,
+///                 tets kept above 0.1), then the vertices of tets still below quality 0.4
+///                 move to raise their balls' worst tet (WorstTetRepair.h; not with
+///                 maxIterations 0);
 ///  "output"       compaction, own summary and the list of targets not met.
 /// The mesh is valid at every step (every new tet certainly positive). Deterministic.
 #pragma once
@@ -68,6 +70,7 @@ struct AdaptResult
 double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
   const std::vector<Metric>& vertexMetrics);
 
-AdaptResult adaptMesh(const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress);
+AdaptResult adaptMesh(
+  const AdaptInput& input, const AdaptOptions& options, ProgressObserver& progress);
 
 } // namespace metricalign

@@ -138,6 +138,45 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow)
   return removed;
 }
 
+std::size_t removeEdgesShorterThan(
+  AdaptContext& ctx, const EdgeLengthLimits& limits, double floorQuality)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::array<int, 2>> edges;
+  touchedEdges(mesh, 0, edges);
+  std::vector<std::pair<double, std::array<int, 2>>> shortE;
+  for (const auto& e : edges)
+  {
+    const double l = ctx.edgeLength(e[0], e[1]);
+    if (l < limits.shortest)
+    {
+      shortE.push_back({ l, e });
+    }
+  }
+  std::sort(shortE.begin(), shortE.end());
+  std::size_t fixed = 0;
+  for (const auto& [l, e] : shortE)
+  {
+    (void)l;
+    ctx.poll();
+    const int a = e[0], b = e[1];
+    if (mesh.vertexTet[a] < 0 || mesh.vertexTet[b] < 0)
+    {
+      continue;
+    }
+    // Lengthening first: it shortens no other edge below the limit, a collapse may.
+    if (lengthenEdge(ctx, a, b, limits.shortest, floorQuality) ||
+      lengthenEdge(ctx, b, a, limits.shortest, floorQuality) ||
+      collapseEdgeAtMidpoint(ctx, a, b, floorQuality, limits.longest) ||
+      collapseEdge(ctx, a, b, floorQuality, limits.longest) ||
+      collapseEdge(ctx, b, a, floorQuality, limits.longest))
+    {
+      ++fixed;
+    }
+  }
+  return fixed;
+}
+
 namespace
 {
 /// Adds the wall time since the last lap to one of the stats' operator totals.

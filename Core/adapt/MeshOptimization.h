@@ -60,6 +60,12 @@ std::vector<std::pair<double, int>> tetsBelow(AdaptContext& ctx, double qualityB
 /// length. Returns the number removed.
 std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow);
 
+/// Last resort for edges still shorter than `limits.shortest` after the cycles: a collapse
+/// (midpoint, then either end) or a lengthening of a boundary end whose new tets keep quality
+/// `floorQuality` and whose new edges stay within `limits.longest`. Returns the edges fixed.
+std::size_t removeEdgesShorterThan(
+  AdaptContext& ctx, const EdgeLengthLimits& limits, double floorQuality);
+
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.
 std::size_t removeVertices(

@@ -159,13 +159,20 @@ bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double min
     {
       continue;
     }
-    // No other edge of v may end up shorter than this one was. (Bounding the ones it
-    // lengthens as well, by the collapse's longest edge, was measured worse: cube-linear
-    // orthogonal min Q 0.36 -> 0.13, twist coarsening 0.18 -> 0.12.)
+    // No other edge of v may end up shorter than the target unless it already was, and then
+    // not shorter than it was (allowing them down to this edge's length made the last
+    // short edges of a lattice trade places: 0.371, 0.377, 0.382 ... on cube-linear from an
+    // 8^3 box). (Bounding the ones it lengthens as well, by the collapse's longest edge, was
+    // measured worse: cube-linear orthogonal min Q 0.36 -> 0.13, twist coarsening 0.18 -> 0.12.)
     bool shortens = false;
     for (int j : site.neighbours)
     {
-      shortens = shortens || (j != other && edgeLength(m, mesh.metrics[j], mesh.points[j] - p) < l);
+      if (j != other)
+      {
+        const double before = ctx.edgeLength(v, j);
+        shortens =
+          shortens || edgeLength(m, mesh.metrics[j], mesh.points[j] - p) < std::min(before, target);
+      }
     }
     if (!shortens && worstQualityCubed(ctx, v, site.ball, p, m, floor3) > floor3)
     {

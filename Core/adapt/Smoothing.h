@@ -33,7 +33,8 @@ bool smoothVertex(AdaptContext& ctx, int v, const SmoothingRules& rules);
 /// reaches metric length `target`, for a short edge no collapse could remove (its collapse
 /// would make a tet below the floor). Trials at the full, half and quarter move; accepted
 /// when no tet of the ball drops below min(its worst, minQuality) and no other edge of v
-/// gets shorter than the edge was. True if v moved.
+/// ends shorter than `target` unless it already was, and then no shorter than it was. True
+/// if v moved.
 bool lengthenEdge(AdaptContext& ctx, int v, int other, double target, double minQuality);
 
 /// One sweep over the vertices of tets below qualityBelow (in id order) whose ball changed

@@ -20,6 +20,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -149,14 +150,23 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
     const MeshQualityResult q = computeMeshQuality(r.points, r.tets, metrics, qo, np);
     const auto& s = q.summary;
     const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+    // Share of right-corner tets (orthogonality deviation < 10 deg): the median is on a knife
+    // edge near half, this share is what moves it.
+    const auto& dev = q.cells.orthogonalityDeviationDeg;
+    const double rightCorner = dev.empty() ? 0.0
+                                           : static_cast<double>(std::count_if(dev.begin(),
+                                               dev.end(), [](double d) { return d < 10.0; })) /
+        dev.size();
     std::printf(
       "pass %d: %.2fs (%.0f tets/s) cpu %.2fs (%.0f tets/cpu-s) rss %.0f MB (%.0f B/tet) | V %zu T "
       "%zu | band %.2f%% | Q mean %.3f min %.3f |"
-      " aligned %.1f%% | ortho med %.1f deg | len %.3f-%.3f | bad %zu nonmanifold %zu vol %.6f\n",
+      " aligned %.1f%% | ortho med %.1f deg right %.1f%% | len %.3f-%.3f | bad %zu nonmanifold %zu "
+      "vol %.6f\n",
       pass, sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb(),
       peakRssMb() * 1048576.0 / r.tets.size(), s.vertices, s.tets, 100 * s.edgesInBand,
       s.meanRatio.mean, s.meanRatio.min, 100 * s.alignedEdgeFraction, s.orthogonality.p50,
-      s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold, v.volume);
+      100 * rightCorner, s.edgeLength.min, s.edgeLength.max, v.nonPositive, v.nonManifold,
+      v.volume);
     std::printf("   %s | stages:",
       r.stats.inputPointsKept ? "input points kept" : ("placed: " + r.stats.placementUsed).c_str());
     for (const auto& [name, t] : r.stats.stageSeconds)
@@ -309,6 +319,7 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells, refill);
+        runCase(
+          name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells, refill);
   return 0;
 }

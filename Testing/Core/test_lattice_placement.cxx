@@ -208,3 +208,49 @@ TEST(LatticePlacement, RefillFromAFarInputGivesMoreRightCornerTets)
   EXPECT_FALSE(next.stats.latticeRefilled);
   EXPECT_EQ(next.stats.placementUsed, "orthogonal");
 }
+
+namespace
+{
+/// Share of right-corner tets (deviation < 10 deg) among those with a boundary vertex.
+double boundaryRightCornerShare(const AdaptResult& r, const MetricField& f)
+{
+  const MeshQualityResult q = qualityOf(r, f);
+  std::size_t n = 0, right = 0;
+  for (std::size_t t = 0; t < r.tets.size(); ++t)
+  {
+    bool boundary = false;
+    for (int v : r.tets[t])
+    {
+      boundary = boundary || r.pointKind[v] > 0;
+    }
+    if (boundary)
+    {
+      ++n;
+      right += q.cells.orthogonalityDeviationDeg[t] < 10.0 ? 1 : 0;
+    }
+  }
+  return n ? static_cast<double>(right) / static_cast<double>(n) : 0.0;
+}
+} // namespace
+
+TEST(LatticePlacement, WallTracesGiveRightCornerTetsAgainstTheWalls)
+{
+  // The box's walls are orthogonal to the metric's principal axes: the lattice's rows meet
+  // them at right angles, and the surface points moved onto their traces make the wall layer
+  // lattice cells too. Measured (tets touching the boundary / all tets right-corner):
+  // h0 0.005 20.0% / 52.6%, h0 0.02 37.0% / 50.0%; without the traces 2.0% / 48.1% and
+  // 2.9% / 26.0%.
+  const testmesh::Mesh box = testmesh::box(8, 8, 8);
+  for (const AnalyticMetric& f : { AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.005, 0.1),
+         AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.02, 0.2) })
+  {
+    const AdaptResult r = adaptOrthogonal(box, f);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_GT(r.stats.wallTraces, 0u);
+    const testmesh::Validity v = testmesh::checkValidity(r.points, r.tets);
+    EXPECT_EQ(v.nonPositive, 0u);
+    EXPECT_NEAR(v.volume, 1.0, 1e-9);
+    EXPECT_GT(boundaryRightCornerShare(r, f), 0.12);
+    EXPECT_GT(rightCornerShare(r, f), 0.45);
+  }
+}

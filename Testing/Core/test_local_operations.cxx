@@ -6,6 +6,7 @@
 #include "adapt/BoundaryModel.h"
 #include "adapt/CavityInsertion.h"
 #include "adapt/EdgeCollapse.h"
+#include "adapt/LatticeWallTraces.h"
 #include "adapt/LocalReconnection.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/Smoothing.h"
@@ -413,21 +414,38 @@ TEST(SpatialOrder, RenumberingKeepsTheMeshItsBoundaryAndItsQuality)
   f.expectValid();
 }
 
+namespace
+{
+/// The fixture's vertex at p (a grid point).
+int vertexAt(const BoxFixture& f, const Vec3& p)
+{
+  for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+  {
+    if ((f.mesh.points[v] - p).norm() < 1e-12)
+    {
+      return static_cast<int>(v);
+    }
+  }
+  ADD_FAILURE() << "no grid point at " << p.transpose();
+  return -1;
+}
+
+/// Moves vertex v to p and forgets the cached qualities.
+void placeVertex(BoxFixture& f, int v, const Vec3& p)
+{
+  f.mesh.points[v] = p;
+  f.mesh.setMetric(v, f.metric.at(p));
+  for (auto& q : f.mesh.qualityCache)
+  {
+    q = -1.0;
+  }
+}
+} // namespace
+
 TEST(Smoothing, LengthenEdgeMovesASurfacePointAwayFromTheRidgeOnItsFace)
 {
   BoxFixture f;
-  auto vertexAt = [&](const Vec3& p)
-  {
-    for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
-    {
-      if ((f.mesh.points[v] - p).norm() < 1e-12)
-      {
-        return static_cast<int>(v);
-      }
-    }
-    ADD_FAILURE() << "no grid point at " << p.transpose();
-    return -1;
-  };
+  auto vertexAt = [&](const Vec3& p) { return ::vertexAt(f, p); };
   // A face point of x = 0 pushed towards its ridge neighbour on y = 0: a short surface-ridge
   // edge, as surface points next to kept ridges are left.
   const int s = vertexAt(Vec3(0.0, 0.25, 0.5));
@@ -435,12 +453,7 @@ TEST(Smoothing, LengthenEdgeMovesASurfacePointAwayFromTheRidgeOnItsFace)
   const int corner = vertexAt(Vec3(0.0, 0.0, 0.0));
   ASSERT_EQ(f.mesh.kind[s], VertexKind::Surface);
   ASSERT_EQ(f.mesh.kind[r], VertexKind::Ridge);
-  f.mesh.points[s] = Vec3(0.0, 0.08, 0.5);
-  f.mesh.setMetric(s, f.metric.at(f.mesh.points[s]));
-  for (auto& q : f.mesh.qualityCache)
-  {
-    q = -1.0;
-  }
+  placeVertex(f, s, Vec3(0.0, 0.08, 0.5));
   const double before = f.ctx.edgeLength(s, r);
   ASSERT_NEAR(before, 0.32, 1e-9);
   EXPECT_FALSE(lengthenEdge(f.ctx, s, r, 0.3, 0.15)) << "already longer than the target";
@@ -474,4 +487,108 @@ TEST(WorstTetRepair, RaisesTheWorstQualityOfADisplacedVertexAndKeepsCornersAndLe
       EXPECT_FALSE(raiseWorstQuality(f.ctx, static_cast<int>(w), EdgeLengthLimits{}));
     }
   }
+}
+
+TEST(Smoothing, LengthenEdgeShortensNoOtherEdgeBelowTheTarget)
+{
+  // An interior point pushed towards its +x neighbour (edge 0.2). Lengthening that edge to
+  // 0.9 is possible; to 1.2 every trial would bring the -x neighbour to 0.8 - 1.3 (from 1.8):
+  // a move may only leave the other edges at the target or beyond, or no shorter than they
+  // were (the old rule, "no shorter than this edge", took the full move).
+  for (const double target : { 0.9, 1.2 })
+  {
+    BoxFixture f;
+    const int v = vertexAt(f, Vec3(0.5, 0.5, 0.5));
+    const int other = vertexAt(f, Vec3(0.75, 0.5, 0.5));
+    placeVertex(f, v, Vec3(0.7, 0.5, 0.5));
+    ASSERT_NEAR(f.ctx.edgeLength(v, other), 0.2, 1e-9);
+    std::vector<int> ball, nbrs;
+    f.mesh.ball(v, ball);
+    f.mesh.neighboursFromBall(v, ball, nbrs);
+    std::vector<double> before;
+    for (int j : nbrs)
+    {
+      before.push_back(f.ctx.edgeLength(v, j));
+    }
+    const bool moved = lengthenEdge(f.ctx, v, other, target, 0.0);
+    EXPECT_EQ(moved, target < 1.0) << "target " << target;
+    for (std::size_t k = 0; k < nbrs.size(); ++k)
+    {
+      if (nbrs[k] != other)
+      {
+        EXPECT_GE(f.ctx.edgeLength(v, nbrs[k]), std::min(before[k], target) - 1e-9)
+          << "target " << target << ", neighbour " << nbrs[k];
+      }
+    }
+    f.expectValid();
+  }
+}
+
+TEST(MeshOptimization, RemoveEdgesShorterThanLengthensOrCollapsesTheLastShortEdges)
+{
+  BoxFixture f;
+  const int v = vertexAt(f, Vec3(0.5, 0.5, 0.5));
+  const int other = vertexAt(f, Vec3(0.75, 0.5, 0.5));
+  placeVertex(f, v, Vec3(0.65, 0.5, 0.5));
+  f.expectValid();
+  const EdgeLengthLimits limits{ 0.7, 2.5 };
+  ASSERT_LT(f.ctx.edgeLength(v, other), limits.shortest);
+  EXPECT_EQ(removeEdgesShorterThan(f.ctx, limits, 0.05), 1u);
+  std::vector<std::array<int, 2>> edges;
+  f.mesh.edges(edges);
+  for (const auto& e : edges)
+  {
+    EXPECT_GE(f.ctx.edgeLength(e[0], e[1]), limits.shortest - 1e-9);
+  }
+  f.expectValid();
+  EXPECT_EQ(removeEdgesShorterThan(f.ctx, limits, 0.05), 0u) << "nothing left to do";
+}
+
+TEST(WallTraces, ARayMeetsAWallAtARightAngleWithinReach)
+{
+  BoxFixture f; // h = 0.25: one step of spacing 1 is 0.25
+  LatticeRay ray;
+  ray.from = Vec3(0.3, 0.55, 0.45);
+  ray.direction = Vec3(-1.0, 0.0, 0.0);
+  ray.tet = locatePoint(f.mesh, ray.from, 0);
+  ASSERT_GE(ray.tet, 0);
+  const WallTrace trace = traceOnWall(f.ctx, ray, 1.0);
+  ASSERT_TRUE(trace.found);
+  EXPECT_LT((trace.point - Vec3(0.0, 0.55, 0.45)).norm(), 1e-12);
+  EXPECT_NEAR(trace.steps, 1.2, 1e-9);
+  // At 45 deg to the walls it meets: no trace.
+  LatticeRay oblique = ray;
+  oblique.direction = Vec3(-1.0, -1.0, 0.0).normalized();
+  EXPECT_FALSE(traceOnWall(f.ctx, oblique, 1.0).found);
+  // A wall beyond 1.6 steps: no trace.
+  LatticeRay far = ray;
+  far.from = Vec3(0.45, 0.55, 0.45);
+  far.tet = locatePoint(f.mesh, far.from, 0);
+  EXPECT_FALSE(traceOnWall(f.ctx, far, 1.0).found);
+}
+
+TEST(WallTraces, TheNearestPatchPointMovesOntoTheTraceWithItsWeight)
+{
+  BoxFixture f;
+  LatticeRay ray;
+  ray.from = Vec3(0.3, 0.55, 0.45);
+  ray.direction = Vec3(-1.0, 0.0, 0.0);
+  ray.tet = locatePoint(f.mesh, ray.from, 0);
+  ray.weight = 0.1;
+  const int nearest = vertexAt(f, Vec3(0.0, 0.5, 0.5));
+  ASSERT_EQ(f.mesh.kind[nearest], VertexKind::Surface);
+  EXPECT_EQ(snapSurfaceToWallTraces(f.ctx, { ray }, 1.0), 1u);
+  EXPECT_LT((f.mesh.points[nearest] - Vec3(0.0, 0.55, 0.45)).norm(), 1e-12);
+  EXPECT_EQ(f.ctx.weightOf(nearest), 0.1);
+  f.expectValid();
+  // The same trace again (as the second fill meets it): the point already there is taken,
+  // in place, and no other point moves.
+  const std::vector<Vec3> before = f.mesh.points;
+  EXPECT_EQ(snapSurfaceToWallTraces(f.ctx, { ray }, 1.0), 1u);
+  EXPECT_EQ(f.mesh.points, before);
+  // With a frozen boundary nothing moves.
+  BoxFixture frozen;
+  frozen.options.keepInputBoundary = true;
+  ray.tet = locatePoint(frozen.mesh, ray.from, 0);
+  EXPECT_EQ(snapSurfaceToWallTraces(frozen.ctx, { ray }, 1.0), 0u);
 }

@@ -202,6 +202,10 @@ for refill in (1, 0):
                 "RefillLattice: the input should be far from the metric, has %.3f in band" % s["input_edges_in_band"])
         if s.get("lattice_refilled") != bool(refill):
             failures.append("RefillLattice=%d: summary lattice_refilled is %s" % (refill, s.get("lattice_refilled")))
+        # The box's walls are orthogonal to cube-linear's axes: surface points go to the
+        # lattice's wall traces.
+        if not s.get("wall_traces", 0) > 0:
+            failures.append("RefillLattice=%d: summary wall_traces is %s, expected > 0" % (refill, s.get("wall_traces")))
 
 # 6. Feature angle. a) The box: at 100 deg its 90 deg edges are no ridges (engine summary).
 run = C.run_mesher(metric, FeatureAngle=100.0, Placement="Standard")
