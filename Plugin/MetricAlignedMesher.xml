@@ -56,8 +56,8 @@
           summary's "placement_used" says so. Where a straight lattice's rows meet a wall at
           a right angle, the wall's surface points move onto the rows' traces (summary
           "wall_traces"), so that the tets against the wall get right corners too. When the
-          input is far from the metric (under
-          75% of its edges in band), the lattice is grown twice: the second time into the
+          input is far from the metric (under 85% of its edges in band for a straight
+          lattice, 75% where the principal frame turns), the lattice is grown twice: the second time into the
           optimised first result emptied of its interior points, against its optimised
           surface (summary "lattice_refilled"; the second fill is more regular, for up to
           twice the time). Default Orthogonal.
@@ -99,8 +99,9 @@
         command="SetRefillLattice" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Orthogonal placement only. When the input is far from the metric (under 75% of its
-          edges in band), grow the lattice a second time, into the optimised first result
+          Orthogonal placement only. When the input is far from the metric (under 85% of its
+          edges in band for a straight lattice, 75% where the principal frame turns and the
+          point-local flood grows), grow the lattice a second time, into the optimised first result
           emptied of its interior points: more right-corner tets, for up to twice the time.
           Summary key "lattice_refilled". Default on.
         </Documentation>

@@ -82,6 +82,12 @@ constexpr int kSliverRemovalFromCycle = 2;
 /// 0.6 -> 1.1 s; from a 20^3 box 29.1 -> 19.2 deg, 87.6 -> 93.6%. From an input already
 /// adapted (polar-1's second pass, 85% in band) it doubled the time for no gain.
 constexpr double kRefillBelowInputBand = 0.75;
+/// The same for a straight lattice with wall traces: its second fill also finds the traces
+/// the first put on the surface (LatticeWallTraces.h). Up to Auto's own threshold for keeping
+/// an orthogonal input (85%), as the CLI protocol's cube-linear second pass (82% in band)
+/// gained from it: orthogonality median 9.8 -> 2.0 deg, band 90.8 -> 91.2%, 1.0 -> 1.6 s.
+/// Polar-1's third pass (the flood, 85% in band) gained only 0.05 of min Q for twice the time.
+constexpr double kRefillStraightBelowInputBand = 0.85;
 /// A lattice's own edge-length target: it trades the band for right angles by design.
 constexpr EdgeLengthLimits kLatticeLengths{ 0.4, 2.5 };
 /// Worst tet a last-resort collapse of a lattice edge shorter than kLatticeLengths may leave.
@@ -515,7 +521,8 @@ AdaptResult adaptMesh(
     // points; the optimised surface stays (see kRefillBelowInputBand).
     timer.begin("refill", 0.7);
     const bool refill = !keepPoints && options.refillLattice && meshIsLattice(stats, options) &&
-      stats.inputEdgesInBand < kRefillBelowInputBand;
+      stats.inputEdgesInBand <
+        (stats.pointLocalFlood ? kRefillBelowInputBand : kRefillStraightBelowInputBand);
     if (refill)
     {
       stats.latticeRefilled = true;

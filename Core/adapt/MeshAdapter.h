@@ -10,8 +10,9 @@
 ///  "cleanup"      removal of the coarse input's interior points before placement;
 ///  "cleanup_after_placement"  the same for those the placement unblocked;
 ///  "optimisation" cycles of split / collapse / reconnection / smoothing (maxIterations);
-///  "refill"       orthogonal placement from an input far from the metric (< 75% of its edges
-///                 in band; options.refillLattice): the optimised mesh loses its interior
+///  "refill"       orthogonal placement from an input far from the metric (< 85% of its edges
+///                 in band for a straight lattice, < 75% for the point-local flood;
+///                 options.refillLattice): the optimised mesh loses its interior
 ///                 points and the lattice grows again against the optimised surface;
 ///  "refill_optimisation"  the optimisation cycles again (maxIterations more at most);
 ///  "repair"       lattice edges still under 0.4 are lengthened or collapsed (last resort,

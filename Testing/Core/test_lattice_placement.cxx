@@ -197,7 +197,7 @@ TEST(LatticePlacement, RefillFromAFarInputGivesMoreRightCornerTets)
   EXPECT_GT(rightCornerShare(twice, f), rightCornerShare(once, f) + 0.03);
   EXPECT_GE(twice.stats.edgesInBand, once.stats.edgesInBand);
 
-  // Its output is near the metric (> 75% in band): re-placed from it, the lattice grows once.
+  // Its output is near the metric (> 85% in band): re-placed from it, the lattice grows once.
   testmesh::Mesh adapted;
   adapted.points = twice.points;
   adapted.tets = twice.tets;
