@@ -68,6 +68,14 @@ constexpr double kJitter = 0.002;
 /// units at the default spacing). Measured on cube-linear orthogonal pass 1 from 8^3-20^3 box
 /// inputs: 0.5 gave 50.0-59.9% right-corner tets, 0.7 54.7-61.3%, for 0.4-1.4% of the band.
 constexpr double kWallClearanceSteps = 0.7;
+/// Gaps (steps) between a row's last node and its wall outside which the last two cells share
+/// the span evenly: at spacing 0.8 a gap under 0.9 steps makes the normal edge short of the
+/// band, over 1.25 the wall cell's diagonals long. Cube-linear h0=0.001 orthogonal pass 1 from
+/// 8^3-20^3 boxes: 89.7-95.2% -> 91.7-95.6% in band, right-corner tets 54.3-63.2% ->
+/// 54.8-62.4%; curved domains (annulus, ball, twist from 9^3-15^3 grids): 89.9 -> 90.4%.
+/// (0.9, 1.1), (1.0, 1.25) and (0.9, 1.4) measured within 0.5% of it.
+constexpr double kEvenGapBelow = 0.9;
+constexpr double kEvenGapAbove = 1.25;
 
 /// Deterministic pseudo-random number in [-1, 1) from lattice indices and an axis.
 double latticeHash(const std::array<int, 3>& ix, int axis)
@@ -816,10 +824,32 @@ std::size_t placeLattice(AdaptContext& ctx)
       }
     }
   };
+  // A wall cell thinner or thicker than the band allows for its edges (gap outside
+  // [kEvenGapBelow, kEvenGapAbove] steps) shares the span with the cell before it: the row's
+  // last node moves to halfway between its predecessor and the wall.
+  auto evenLastCells = [&](LatticePlan& plan)
+  {
+    std::vector<Vec3> shift(plan.nodes.size(), Vec3::Zero());
+    for (const NodeRay& r : wallRays(plan))
+    {
+      const WallTrace trace = traceOnWall(ctx, r.ray, s);
+      if (r.before >= 0 && trace.found &&
+        (trace.steps < kEvenGapBelow || trace.steps > kEvenGapAbove))
+      {
+        const Vec3 step = plan.nodes[r.node].p - plan.nodes[r.before].p;
+        shift[r.node] += (0.5 * (1.0 + trace.steps) - 1.0) * step;
+      }
+    }
+    for (std::size_t n = 0; n < plan.nodes.size(); ++n)
+    {
+      plan.nodes[n].p += shift[n];
+    }
+  };
   auto snapWalls = [&](LatticePlan& plan)
   {
     plan.nearWall.assign(plan.nodes.size(), 0);
     refuseNodesNearWalls(plan);
+    evenLastCells(plan);
     std::vector<LatticeRay> rays;
     for (const NodeRay& r : wallRays(plan))
     {
