@@ -323,30 +323,52 @@ std::vector<int> seedTetsOf(AdaptContext& ctx)
   return seedTets;
 }
 
-/// A live tet containing p (closed), by a scan: a walk cannot cross between components.
-int containingTet(const MutableTetMesh& mesh, const Vec3& p)
+/// A live tet containing each point (closed; -1 if none), by one scan over the tets with the
+/// points sorted by x (a walk cannot cross between components, and a domain may have many).
+std::vector<int> containingTets(const MutableTetMesh& mesh, const std::vector<Vec3>& points)
 {
-  for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
+  std::vector<std::pair<double, int>> byX;
+  for (int k = 0; k < static_cast<int>(points.size()); ++k)
+  {
+    byX.push_back({ points[k][0], k });
+  }
+  std::sort(byX.begin(), byX.end());
+  std::vector<int> found(points.size(), -1);
+  std::size_t left = points.size();
+  for (int t = 0; t < static_cast<int>(mesh.tets.size()) && left > 0; ++t)
   {
     if (!mesh.alive(t))
     {
       continue;
     }
     const auto& v = mesh.tets[t];
-    bool inside = true;
-    for (int i = 0; i < 4 && inside; ++i)
+    const std::array<Vec3, 4> c{ { mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]],
+      mesh.points[v[3]] } };
+    double lo = c[0][0], hi = c[0][0];
+    for (const Vec3& q : c)
     {
-      std::array<Vec3, 4> q{ { mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]],
-        mesh.points[v[3]] } };
-      q[i] = p;
-      inside = orient3dSign(q[0], q[1], q[2], q[3]) >= 0;
+      lo = std::min(lo, q[0]);
+      hi = std::max(hi, q[0]);
     }
-    if (inside)
+    auto it = std::lower_bound(byX.begin(), byX.end(), std::make_pair(lo, -1));
+    for (; it != byX.end() && it->first <= hi; ++it)
     {
-      return t;
+      const int k = it->second;
+      bool inside = found[k] < 0;
+      for (int i = 0; i < 4 && inside; ++i)
+      {
+        std::array<Vec3, 4> q = c;
+        q[i] = points[k];
+        inside = orient3dSign(q[0], q[1], q[2], q[3]) >= 0;
+      }
+      if (inside)
+      {
+        found[k] = t;
+        --left;
+      }
     }
   }
-  return -1;
+  return found;
 }
 
 /// The seed tets of a lattice: those containing the first lattice's seeds when there was one
@@ -355,18 +377,8 @@ int containingTet(const MutableTetMesh& mesh, const Vec3& p)
 std::vector<int> latticeSeedTets(AdaptContext& ctx)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  std::vector<int> tets;
-  for (const Vec3& p : ctx.latticeSeeds)
-  {
-    const int t = containingTet(mesh, p);
-    if (t < 0)
-    {
-      tets.clear();
-      break;
-    }
-    tets.push_back(t);
-  }
-  if (!tets.empty())
+  std::vector<int> tets = containingTets(mesh, ctx.latticeSeeds);
+  if (!tets.empty() && std::find(tets.begin(), tets.end(), -1) == tets.end())
   {
     return tets;
   }
