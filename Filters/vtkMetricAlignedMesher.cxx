@@ -283,6 +283,7 @@ int vtkMetricAlignedMesher::RequestData(
   options.featureAngleDeg = this->FeatureAngle;
   options.keepInputBoundary = this->KeepInputBoundary;
   options.refillLattice = this->RefillLattice;
+  options.wallTraces = this->WallTraces;
   options.maxIterations = this->MaximumIterations;
   options.allowLargeOutput = this->AllowLargeOutput;
 
@@ -382,6 +383,7 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeatureAngle: " << this->FeatureAngle << "\n";
   os << indent << "KeepInputBoundary: " << this->KeepInputBoundary << "\n";
   os << indent << "RefillLattice: " << this->RefillLattice << "\n";
+  os << indent << "WallTraces: " << this->WallTraces << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
   os << indent << "RepairMetric: " << this->RepairMetric << "\n";

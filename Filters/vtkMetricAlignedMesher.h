@@ -73,7 +73,17 @@ public:
   ///@}
 
   ///@{
-  /// Orthogonal placement from an input far from the metric (< 75% of its edges in band)
+  /// A straight orthogonal lattice moves the surface points of walls its rows meet at a right
+  /// angle onto the rows' traces: right-corner tets against those walls, for 1-2% of the
+  /// edges in band. Default on.
+  vtkSetMacro(WallTraces, bool);
+  vtkGetMacro(WallTraces, bool);
+  vtkBooleanMacro(WallTraces, bool);
+  ///@}
+
+  ///@{
+  /// Orthogonal placement from an input far from the metric (< 85% of its edges in band; 75%
+  /// for the point-local flood)
   /// grows its lattice a second time, into the optimised first result emptied of its interior
   /// points (more right-corner tets, up to twice the time). Default on.
   vtkSetMacro(RefillLattice, bool);
@@ -143,6 +153,7 @@ protected:
   double FeatureAngle = 30.0;
   bool KeepInputBoundary = false;
   bool RefillLattice = true;
+  bool WallTraces = true;
   int MaximumIterations = 10;
   bool AllowLargeOutput = false;
   bool RepairMetric = false;

@@ -95,6 +95,16 @@
         <BooleanDomain name="bool"/>
         <Documentation>Freeze the input boundary surface (only the volume is adapted). Default off.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WallTraces" label="Wall Traces"
+        command="SetWallTraces" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Orthogonal placement only. Where a straight lattice's rows meet a wall at a right
+          angle, the wall's surface points move onto the rows' traces (summary "wall_traces"),
+          so that the tets against those walls get right corners too. Costs 1-2% of the edges
+          in band and, on large meshes, up to 30% more time. Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RefillLattice" label="Refill Lattice"
         command="SetRefillLattice" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

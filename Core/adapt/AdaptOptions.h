@@ -56,6 +56,10 @@ struct AdaptOptions
   /// Orthogonal placement grows its lattice twice when the input is re-placed: the second
   /// time into the optimised first mesh emptied of its interior points (MeshAdapter.h).
   bool refillLattice = true;
+  /// A straight orthogonal lattice puts the surface points of walls its rows meet at a right
+  /// angle on the rows' traces (LatticeWallTraces.h): right-corner tets against the walls, for
+  /// 1-2% of the edges in band.
+  bool wallTraces = true;
   /// Surface flips (boundary edge swaps within planar patches, faces coplanar within 2 deg)
   /// during optimisation.
   bool surfaceFlips = true;

@@ -860,8 +860,14 @@ std::size_t placeLattice(AdaptContext& ctx)
   auto snapWalls = [&](LatticePlan& plan)
   {
     plan.nearWall.assign(plan.nodes.size(), 0);
+    // The refusal and the even last cells stand without the traces too: they keep the wall
+    // cells' edges in band.
     refuseNodesNearWalls(plan);
     evenLastCells(plan);
+    if (!ctx.options.wallTraces)
+    {
+      return;
+    }
     std::vector<LatticeRay> rays;
     for (const NodeRay& r : wallRays(plan))
     {

@@ -54,6 +54,7 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
     mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 10)));
   mesher->SetKeepInputBoundary(args.has("--keep-boundary"));
   mesher->SetRefillLattice(!args.has("--single-fill"));
+  mesher->SetWallTraces(!args.has("--no-wall-traces"));
   mesher->SetAllowLargeOutput(args.has("--allow-large"));
   mesher->SetRepairMetric(args.has("--repair"));
   mesher->SetComputeQuality(args.has("--quality"));

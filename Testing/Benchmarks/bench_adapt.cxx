@@ -6,6 +6,7 @@
 //   standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points auto|replace|keep]
 //   [--background] [--scaling] [--write PREFIX] [--box N]
 // --no-refill: orthogonal placement grows its lattice once (AdaptOptions::refillLattice).
+// --no-wall-traces: the lattice leaves the surface as adapted (AdaptOptions::wallTraces).
 // --box: the first input is an N^3 box (default 10, the UGAWG protocol's), to measure how the
 // result depends on the input's resolution.
 // --write: each pass's output as PREFIX_passN.vtk (legacy VTK, with the point kind), for
@@ -96,7 +97,7 @@ struct PassFigures
 
 void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
   PointPlacement placement, int passes, bool background, int iters, InputPoints inputPoints,
-  const std::string& writePrefix, int boxCells, bool refill)
+  const std::string& writePrefix, int boxCells, bool refill, bool wallTraces)
 {
   const AnalyticMetric analytic(kind, h0, 0.1);
   testmesh::Mesh box = testmesh::box(boxCells, boxCells, boxCells);
@@ -122,6 +123,7 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
   opt.placement = placement;
   opt.inputPoints = inputPoints;
   opt.refillLattice = refill;
+  opt.wallTraces = wallTraces;
   if (iters >= 0)
     opt.maxIterations = iters;
   std::size_t lastTets = 0;
@@ -252,6 +254,7 @@ int main(int argc, char** argv)
   std::string writePrefix;
   int boxCells = 10;
   bool refill = true;
+  bool wallTraces = true;
   InputPoints inputPoints = InputPoints::Auto;
   for (int i = 1; i < argc; ++i)
   {
@@ -284,12 +287,15 @@ int main(int argc, char** argv)
       boxCells = std::stoi(next());
     else if (a == "--no-refill")
       refill = false;
+    else if (a == "--no-wall-traces")
+      wallTraces = false;
     else
     {
-      std::printf("usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
-                  "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points "
-                  "auto|replace|keep] "
-                  "[--background] [--scaling] [--write PREFIX] [--box N] [--no-refill]\n",
+      std::printf(
+        "usage: %s [--case cube-linear|polar-1|all] [--h0 X|all] [--placement "
+        "standard|aligned|orthogonal|all] [--passes N] [--iters N] [--input-points "
+        "auto|replace|keep] "
+        "[--background] [--scaling] [--write PREFIX] [--box N] [--no-refill] [--no-wall-traces]\n",
         argv[0]);
       return a == "--help" ? 0 : 1;
     }
@@ -319,7 +325,7 @@ int main(int argc, char** argv)
   for (const auto& [name, kind] : cases)
     for (double h0 : h0s)
       for (PointPlacement p : placements)
-        runCase(
-          name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells, refill);
+        runCase(name, kind, h0, p, passes, background, iters, inputPoints, writePrefix, boxCells,
+          refill, wallTraces);
   return 0;
 }

@@ -252,5 +252,12 @@ TEST(LatticePlacement, WallTracesGiveRightCornerTetsAgainstTheWalls)
     EXPECT_NEAR(v.volume, 1.0, 1e-9);
     EXPECT_GT(boundaryRightCornerShare(r, f), 0.12);
     EXPECT_GT(rightCornerShare(r, f), 0.4);
+    // Switched off, the surface stays as adapted and the wall layer has no right corners.
+    AdaptOptions noTraces;
+    noTraces.wallTraces = false;
+    const AdaptResult plain = adaptOrthogonal(box, f, noTraces);
+    ASSERT_TRUE(plain.ok) << plain.message;
+    EXPECT_EQ(plain.stats.wallTraces, 0u);
+    EXPECT_LT(boundaryRightCornerShare(plain, f), 0.06);
   }
 }

@@ -207,6 +207,13 @@ for refill in (1, 0):
         if not s.get("wall_traces", 0) > 0:
             failures.append("RefillLattice=%d: summary wall_traces is %s, expected > 0" % (refill, s.get("wall_traces")))
 
+# 5c. Wall Traces off: the surface stays as adapted (summary wall_traces 0), still valid.
+run = C.run_mesher(metric, Placement="Orthogonal", WallTraces=0)
+if not record("WallTraces=0 cube-linear 0.05", run, reference) and not run.errors:
+    s = C.summary(run.mesh)
+    if s.get("wall_traces") != 0:
+        failures.append("WallTraces=0: summary wall_traces is %s, expected 0" % s.get("wall_traces"))
+
 # 6. Feature angle. a) The box: at 100 deg its 90 deg edges are no ridges (engine summary).
 run = C.run_mesher(metric, FeatureAngle=100.0, Placement="Standard")
 record("box, FeatureAngle 100 (no ridges)", run, reference, check_features=False,
