@@ -242,6 +242,10 @@ struct LatticePlan
   std::vector<int> order;
   bool straight = true;       ///< the principal frame stays within kMaxSheetTurnDeg over the sheet
   std::vector<char> nearWall; ///< refused: a wall its row meets is nearer than the clearance
+  /// Before insertion, per node: the tet containing it (-1 outside, -2 not located yet) and
+  /// whether it clears the boundary faces near it by half a step (the walls' steps reuse them).
+  std::vector<int> locatedTet;
+  std::vector<char> clearOfBoundary;
 };
 
 /// Largest turn (deg) of the smallest-size direction over a seed's sheet for the lattice to
@@ -763,7 +767,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     int node = -1;
     int before = -1;
   };
-  auto wallRays = [&](const LatticePlan& plan)
+  auto wallRays = [&](LatticePlan& plan)
   {
     const std::vector<LatticeNode>& nodes = plan.nodes;
     auto key = [](const std::array<int, 3>& ix)
@@ -776,9 +780,14 @@ std::size_t placeLattice(AdaptContext& ctx)
     for (std::size_t n = 0; n < nodes.size(); ++n)
     {
       const LatticeNode& node = nodes[n];
-      const int at = locatePoint(mesh, node.p, liveStart(node));
-      kept[n] = !plan.nearWall[n] && at >= 0 &&
-        boundaryClearance(mesh, node.p, ctx.metricAt(node.p), at) >= 0.5 * s;
+      if (plan.locatedTet[n] == -2)
+      {
+        const int at = locatePoint(mesh, node.p, liveStart(node));
+        plan.locatedTet[n] = at;
+        plan.clearOfBoundary[n] =
+          at >= 0 && boundaryClearance(mesh, node.p, ctx.metricAt(node.p), at) >= 0.5 * s;
+      }
+      kept[n] = !plan.nearWall[n] && plan.clearOfBoundary[n];
       byIndex.emplace(key(plan.index[n]), static_cast<int>(n));
     }
     auto keptAt = [&](const std::array<int, 3>& ix)
@@ -804,7 +813,7 @@ std::size_t placeLattice(AdaptContext& ctx)
         r.before = keptAt(ix);
         r.ray.from = nodes[n].p;
         r.ray.direction = sign * nodes[n].e[k / 2].normalized();
-        r.ray.tet = locatePoint(mesh, r.ray.from, liveStart(nodes[n]));
+        r.ray.tet = plan.locatedTet[n];
         r.ray.weight = nodes[n].parity == 1 ? heavy : 0.0;
         if (r.ray.tet >= 0)
         {
@@ -854,12 +863,18 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
     for (std::size_t n = 0; n < plan.nodes.size(); ++n)
     {
-      plan.nodes[n].p += shift[n];
+      if (shift[n] != Vec3::Zero())
+      {
+        plan.nodes[n].p += shift[n];
+        plan.locatedTet[n] = -2;
+      }
     }
   };
   auto snapWalls = [&](LatticePlan& plan)
   {
     plan.nearWall.assign(plan.nodes.size(), 0);
+    plan.locatedTet.assign(plan.nodes.size(), -2);
+    plan.clearOfBoundary.assign(plan.nodes.size(), 0);
     // The refusal and the even last cells stand without the traces too: they keep the wall
     // cells' edges in band.
     refuseNodesNearWalls(plan);
