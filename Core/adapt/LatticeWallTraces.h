@@ -31,7 +31,7 @@ struct LatticeRay
   double weight = 0.0; ///< power weight of the next lattice node (the trace's; > 0: heavy)
 };
 
-/// Where a ray meets a wall within 1.6 steps (`spacing` metric units) within 20 deg of the
+/// Where a ray meets a wall within 1.8 steps (`spacing` metric units) within 20 deg of the
 /// wall's metric normal: the trace (on the input surface), its distance in steps.
 struct WallTrace
 {

@@ -560,9 +560,9 @@ TEST(WallTraces, ARayMeetsAWallAtARightAngleWithinReach)
   LatticeRay oblique = ray;
   oblique.direction = Vec3(-1.0, -1.0, 0.0).normalized();
   EXPECT_FALSE(traceOnWall(f.ctx, oblique, 1.0).found);
-  // A wall beyond 1.6 steps: no trace.
+  // A wall beyond 1.8 steps: no trace.
   LatticeRay far = ray;
-  far.from = Vec3(0.45, 0.55, 0.45);
+  far.from = Vec3(0.48, 0.55, 0.45);
   far.tet = locatePoint(f.mesh, far.from, 0);
   EXPECT_FALSE(traceOnWall(f.ctx, far, 1.0).found);
 }
