@@ -357,4 +357,10 @@ bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, 
   return false;
 }
 
+bool collapseShortEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength)
+{
+  return collapseEdgeAtMidpoint(ctx, a, b, minQuality, maxLength) ||
+    collapseEdge(ctx, a, b, minQuality, maxLength) || collapseEdge(ctx, b, a, minQuality, maxLength);
+}
+
 } // namespace metricalign

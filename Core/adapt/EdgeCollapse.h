@@ -18,7 +18,8 @@ namespace metricalign
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
 /// Same with the ball of a already walked (MutableTetMesh::ball order): callers trying
 /// several b for one a walk it once (a refused collapse leaves the mesh untouched).
-bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA);
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength,
+  const std::vector<int>& ballA);
 
 /// Collapses edge (a, b) onto its metric midpoint (b moves there, a disappears) when both
 /// ends are interior, or both on one surface patch with (a, b) a boundary edge of it (the
@@ -26,6 +27,10 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
 /// geometric checks cover b's other tets. A short edge between two well-placed vertices
 /// merges halfway where each end collapse would distort the far side.
 bool collapseEdgeAtMidpoint(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
+
+/// Removes edge (a, b): at its midpoint, else a onto b, else b onto a (the order the
+/// optimisation's short-edge pass uses); true on success.
+bool collapseShortEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
 
 /// True when a may move onto b along (a, b) by the boundary rules above (no geometry check).
 bool collapseAllowedByBoundary(AdaptContext& ctx, int a, int b);

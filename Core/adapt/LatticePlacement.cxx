@@ -258,11 +258,7 @@ constexpr double kMaxSheetTurnDeg = 10.0;
 bool roomToGrow(AdaptContext& ctx, int t)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  Vec3 g = Vec3::Zero();
-  for (int v : mesh.tets[t])
-  {
-    g += 0.25 * mesh.points[v];
-  }
+  const Vec3 g = mesh.centroid(t);
   for (const Vec3& p : orthogonalPlacement(g, ctx.metricAt(g), ctx.options.orthogonalSpacing))
   {
     if (locatePoint(mesh, p, t) < 0)
@@ -390,12 +386,7 @@ std::vector<int> latticeSeedTets(AdaptContext& ctx)
   ctx.latticeSeeds.clear();
   for (int t : tets)
   {
-    Vec3 g = Vec3::Zero();
-    for (int v : mesh.tets[t])
-    {
-      g += 0.25 * mesh.points[v];
-    }
-    ctx.latticeSeeds.push_back(g);
+    ctx.latticeSeeds.push_back(mesh.centroid(t));
   }
   return tets;
 }
@@ -502,11 +493,7 @@ std::size_t reseedUnreached(AdaptContext& ctx, double heavy, std::vector<signed 
       {
         continue;
       }
-      Vec3 g = Vec3::Zero();
-      for (int w : v)
-      {
-        g += 0.25 * mesh.points[w];
-      }
+      const Vec3 g = mesh.centroid(t);
       int pv = -1;
       if (insertPoint(ctx, g, t, 2.0, &pv, nullptr, heavy) == InsertStatus::Inserted)
       {

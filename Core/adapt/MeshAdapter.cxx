@@ -150,11 +150,7 @@ void summarise(AdaptContext& ctx)
     if (q < qmin)
     {
       qmin = q;
-      worstQ = Vec3::Zero();
-      for (int v : mesh.tets[t])
-      {
-        worstQ += 0.25 * mesh.points[v];
-      }
+      worstQ = mesh.centroid(t);
     }
   }
   st.edgesInBand =

@@ -167,9 +167,7 @@ std::size_t removeEdgesShorterThan(
     // Lengthening first: it shortens no other edge below the limit, a collapse may.
     if (lengthenEdge(ctx, a, b, limits.shortest, floorQuality) ||
       lengthenEdge(ctx, b, a, limits.shortest, floorQuality) ||
-      collapseEdgeAtMidpoint(ctx, a, b, floorQuality, limits.longest) ||
-      collapseEdge(ctx, a, b, floorQuality, limits.longest) ||
-      collapseEdge(ctx, b, a, floorQuality, limits.longest))
+      collapseShortEdge(ctx, a, b, floorQuality, limits.longest))
     {
       ++fixed;
     }
@@ -245,9 +243,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     // Interior edges merge at their midpoint first: collapsing onto an end left 1.5% of the
     // edges just short (0.63-0.70) on cube-linear, each end collapse making a too-long edge
     // or a poor tet on the far side; halfway splits the stretch between both balls.
-    if (collapseEdgeAtMidpoint(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
-      collapseEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength) ||
-      collapseEdge(ctx, e[1], e[0], floorQ, bands.maxCollapsedLength))
+    if (collapseShortEdge(ctx, e[0], e[1], floorQ, bands.maxCollapsedLength))
     {
       ++changes;
     }

@@ -123,6 +123,16 @@ public:
 
   /// Vertex ids of face i of tet t, sorted ascending (a key).
   std::array<int, 3> faceKey(int t, int i) const;
+  /// Vertex centroid of tet t.
+  Vec3 centroid(int t) const
+  {
+    Vec3 g = Vec3::Zero();
+    for (int v : tets[t])
+    {
+      g += 0.25 * points[v];
+    }
+    return g;
+  }
   /// Fresh visit stamp for marker-based traversals.
   unsigned nextStamp();
   std::vector<unsigned> tetStamp;
