@@ -124,7 +124,9 @@
           0.2% of the tets (after the third cycle, or the first when the input points are kept).
           The cap applies to each optimisation stage (the orthogonal lattice's second fill has
           its own). On an orthogonal lattice, a short edge at the boundary that no collapse can
-          remove is lengthened by moving its end along its patch or ridge. After the last stage,
+          remove is lengthened by moving its end along its patch or ridge, and after the last
+          cycle the edges still outside [0.4, 2.5] are split, swapped away, lengthened or
+          collapsed (new tets kept above quality 0.1). After the last stage,
           the vertices of tets below quality 0.4 move where the worst tet of their ball is better
           (a pattern search; edges stay within the placement's length target). When a target is not
           met within it, a warning names the target and where. Range [1, 100]; default 10.

@@ -26,7 +26,8 @@ void shellOf(MutableTetMesh& mesh, int a, int b, int startTet, std::vector<int>&
 
 /// Ordered ring of the shell of (a, b) such that tets (a, b, c_i, c_{i+1}) are the stored
 /// positive tets. Returns false for a boundary edge or an open shell.
-bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& shell, std::vector<int>& ring)
+bool orderedRing(
+  MutableTetMesh& mesh, int a, int b, const std::vector<int>& shell, std::vector<int>& ring)
 {
   ring.clear();
   if (shell.size() < 3)
@@ -114,8 +115,8 @@ bool orderedRing(MutableTetMesh& mesh, int a, int b, const std::vector<int>& she
 }
 } // namespace
 
-bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
-  double oldMin, double minGain, std::vector<NewTet>& added)
+bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring,
+  int region, double oldMin, double minGain, std::vector<NewTet>& added)
 {
   const int n = static_cast<int>(ring.size());
   if (n < 3 || n > 8)
@@ -127,7 +128,8 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
   // same). The programme runs on Q^3, which orders tets like Q without a cube root.
   const double floor = std::max(0.0, oldMin * (1.0 + minGain));
   const double floor3 = floor * floor * floor;
-  auto triQ = [&](int i, int k, int j) {
+  auto triQ = [&](int i, int k, int j)
+  {
     const double qa = ctx.qualityCubed({ { a, ring[i], ring[k], ring[j] } });
     if (qa <= floor3)
     {
@@ -193,8 +195,8 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
 namespace
 {
 /// True when every edge of `added` that no tet of `removed` had is within the limits.
-bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed, const std::vector<NewTet>& added,
-  const EdgeLengthLimits& limits)
+bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
+  const std::vector<NewTet>& added, const EdgeLengthLimits& limits)
 {
   if (!limits.active())
   {
@@ -231,8 +233,10 @@ bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed, const s
   return true;
 }
 
+/// The edge swap of (a, b) over `shell`; its new tets must beat `floorQuality` * (1 + minGain),
+/// or, with a negative floor, the shell's own worst tet by that gain.
 bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell,
-  const EdgeLengthLimits& limits = EdgeLengthLimits{})
+  const EdgeLengthLimits& limits = EdgeLengthLimits{}, double floorQuality = -1.0)
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::vector<int> ring;
@@ -240,10 +244,14 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
   {
     return false;
   }
-  double oldMin = 1e300;
-  for (int t : shell)
+  double oldMin = floorQuality;
+  if (oldMin < 0.0)
   {
-    oldMin = std::min(oldMin, ctx.tetQuality(t));
+    oldMin = 1e300;
+    for (int t : shell)
+    {
+      oldMin = std::min(oldMin, ctx.tetQuality(t));
+    }
   }
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
@@ -297,7 +305,8 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthL
       f[k++] = mesh.tets[t][j];
     }
   }
-  const double floor = std::max(0.0, std::min(ctx.tetQuality(t), ctx.tetQuality(n)) * (1.0 + minGain));
+  const double floor =
+    std::max(0.0, std::min(ctx.tetQuality(t), ctx.tetQuality(n)) * (1.0 + minGain));
   const double floor3 = floor * floor * floor; // compared on Q^3: no cube roots
   // Orient the ring so that (d, e, r0, r1) is positive if the configuration is valid.
   std::array<int, 3> r = f;
@@ -337,11 +346,13 @@ bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthL
 
 namespace
 {
-bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell,
-  const EdgeLengthLimits& limits = EdgeLengthLimits{})
+bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain,
+  const std::vector<int>& shell, const EdgeLengthLimits& limits = EdgeLengthLimits{},
+  double floorQuality = -1.0)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) || ctx.boundary.isNonManifoldEdge(a, b))
+  if (ctx.options.keepInputBoundary || ctx.boundary.isRidgeEdge(a, b) ||
+    ctx.boundary.isNonManifoldEdge(a, b))
   {
     return false;
   }
@@ -442,8 +453,10 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
   }
   const int r0 = ring.front(), rk = ring.back();
   // Keep the geometry: both boundary faces (nearly) coplanar.
-  const Vec3 n1 = (mesh.points[b] - mesh.points[a]).cross(mesh.points[r0] - mesh.points[a]).normalized();
-  const Vec3 n2 = (mesh.points[rk] - mesh.points[a]).cross(mesh.points[b] - mesh.points[a]).normalized();
+  const Vec3 n1 =
+    (mesh.points[b] - mesh.points[a]).cross(mesh.points[r0] - mesh.points[a]).normalized();
+  const Vec3 n2 =
+    (mesh.points[rk] - mesh.points[a]).cross(mesh.points[b] - mesh.points[a]).normalized();
   if (std::abs(n1.dot(n2)) < 0.99939) // 2 degrees
   {
     return false;
@@ -454,18 +467,23 @@ bool swapBoundaryEdgeShell(AdaptContext& ctx, int a, int b, double minGain, cons
   {
     return false;
   }
-  return replaceOpenShell(ctx, a, b, shell, ring, tag, minGain, limits);
+  return replaceOpenShell(ctx, a, b, shell, ring, tag, minGain, limits, floorQuality);
 }
 } // namespace
 
-bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell, const std::vector<int>& ring,
-  int tag, double minGain, const EdgeLengthLimits& limits)
+bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell,
+  const std::vector<int>& ring, int tag, double minGain, const EdgeLengthLimits& limits,
+  double floorQuality)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  double oldMin = 1e300;
-  for (int t : shell)
+  double oldMin = floorQuality;
+  if (oldMin < 0.0)
   {
-    oldMin = std::min(oldMin, ctx.tetQuality(t));
+    oldMin = 1e300;
+    for (int t : shell)
+    {
+      oldMin = std::min(oldMin, ctx.tetQuality(t));
+    }
   }
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
@@ -484,6 +502,18 @@ bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& s
   return true;
 }
 
+bool removeEdgeBySwap(
+  AdaptContext& ctx, int a, int b, double floorQuality, const EdgeLengthLimits& limits)
+{
+  std::vector<int> shell;
+  shellOf(ctx.mesh, a, b, -1, shell);
+  const bool onBoundary =
+    ctx.mesh.kind[a] != VertexKind::Interior && ctx.mesh.kind[b] != VertexKind::Interior;
+  return swapEdgeShell(ctx, a, b, 0.0, shell, limits, floorQuality) ||
+    (ctx.options.surfaceFlips && onBoundary &&
+      swapBoundaryEdgeShell(ctx, a, b, 0.0, shell, limits, floorQuality));
+}
+
 bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
 {
   std::vector<int> shell;
@@ -491,14 +521,16 @@ bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int start
   return swapBoundaryEdgeShell(ctx, a, b, minGain, shell);
 }
 
-std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGain, const EdgeLengthLimits& limits)
+std::size_t reconnectionSweep(
+  AdaptContext& ctx, double threshold, double minGain, const EdgeLengthLimits& limits)
 {
   MutableTetMesh& mesh = ctx.mesh;
   // A tet none of whose vertices changed since the previous sweep has the same shells and
   // face neighbours as then: its swaps would fail again.
   const std::uint64_t since = ctx.sweeps.reconnection;
   ctx.sweeps.reconnection = mesh.changeClock;
-  auto touched = [&](int t) {
+  auto touched = [&](int t)
+  {
     for (int v : mesh.tets[t])
     {
       if (mesh.changedSince(v, since))
@@ -523,7 +555,8 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
   std::sort(bad.begin(), bad.end());
   std::size_t count = 0;
   std::vector<int> shell;
-  auto anyChanged = [&](const std::vector<int>& tetIds) {
+  auto anyChanged = [&](const std::vector<int>& tetIds)
+  {
     for (int s : tetIds)
     {
       if (mesh.tetChangedSince(s, since))
@@ -565,9 +598,11 @@ std::size_t reconnectionSweep(AdaptContext& ctx, double threshold, double minGai
         {
           continue; // same shell, same qualities as in the previous sweep: would fail again
         }
-        const bool onBoundary = mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
+        const bool onBoundary =
+          mesh.kind[va] != VertexKind::Interior && mesh.kind[vb] != VertexKind::Interior;
         done = swapEdgeShell(ctx, va, vb, minGain, shell, limits) ||
-          (ctx.options.surfaceFlips && onBoundary && swapBoundaryEdgeShell(ctx, va, vb, minGain, shell, limits));
+          (ctx.options.surfaceFlips && onBoundary &&
+            swapBoundaryEdgeShell(ctx, va, vb, minGain, shell, limits));
       }
     }
     for (int i = 0; i < 4 && !done; ++i)

@@ -21,18 +21,27 @@ namespace metricalign
 /// Best triangulation (max-min quality of the two tets on each triangle (i, k, j): (a, ri, rk,
 /// rj) and (b, ri, rj, rk)) of the polygon ring[0..n-1], n <= 8, closed or open, for apexes a
 /// and b; fills `added` (region `region`) when its worst tet beats oldMin * (1 + minGain).
-bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring, int region,
-  double oldMin, double minGain, std::vector<NewTet>& added);
+bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<int>& ring,
+  int region, double oldMin, double minGain, std::vector<NewTet>& added);
 
 /// Replaces the open shell of boundary edge (a, b) - ring r0..rk between its two boundary faces
 /// of tag `tag` - by the best triangulation of the ring when it beats the shell's worst quality
 /// by `minGain` and its new edges are within `limits`; the new boundary faces (a, r0, rk) and
 /// (b, r0, rk) carry `tag`. The caller has checked that the geometry allows the new edge r0-rk.
-bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell, const std::vector<int>& ring,
-  int tag, double minGain, const EdgeLengthLimits& limits = EdgeLengthLimits{});
+/// With `floorQuality` >= 0 the new tets need only beat that floor (a last resort).
+bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& shell,
+  const std::vector<int>& ring, int tag, double minGain,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{}, double floorQuality = -1.0);
 
 /// Tries to remove edge (a, b) by an edge swap; true if done.
 bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
+
+/// Removes edge (a, b) by an edge swap (or, for a boundary edge inside a planar patch, a
+/// surface flip) whose new tets all beat `floorQuality`, even when they are worse than the
+/// shell's (a last resort for edges the hard length range forbids), and whose new edges are
+/// within `limits`; true if done.
+bool removeEdgeBySwap(
+  AdaptContext& ctx, int a, int b, double floorQuality, const EdgeLengthLimits& limits);
 
 /// Surface flip as a volume operation: boundary edge (a, b) inside one planar patch (its two
 /// boundary faces coplanar within 2 degrees) is replaced by the edge joining the faces' apexes;
@@ -40,7 +49,8 @@ bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1
 bool swapBoundaryEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
 
 /// Tries the 2-3 swap of face i of tet t; true if done. The new edge must be within `limits`.
-bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthLimits& limits = EdgeLengthLimits{});
+bool swapFace(AdaptContext& ctx, int t, int i, double minGain,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{});
 
 /// One sweep over tets with quality below `threshold`: edge swaps on their edges, then face
 /// swaps on their faces, each refused if it makes an edge outside `limits`. Returns the

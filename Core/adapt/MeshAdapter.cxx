@@ -347,11 +347,15 @@ void repairWorstTetsLast(AdaptContext& ctx)
     : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
   if (meshIsLattice(ctx.stats, ctx.options))
   {
+    removeEdgesLongerThan(ctx, kLatticeLengths, kLastResortFloorQuality);
     removeEdgesShorterThan(ctx, kLatticeLengths, kLastResortFloorQuality);
   }
   if (repairWorstTets(ctx, kRepairBelowQuality, limits) > 0)
   {
-    reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
+    // A lattice's swaps keep its hard range: unbounded, they undid the last-resort splits
+    // (polar-1 orthogonal pass 1: longest edge 2.49 -> 3.17).
+    reconnectionSweep(ctx, bands.swapBelow, 1e-3,
+      meshIsLattice(ctx.stats, ctx.options) ? limits : bands.keepLengths);
   }
 }
 } // namespace

@@ -175,6 +175,54 @@ std::size_t removeEdgesShorterThan(
   return fixed;
 }
 
+std::size_t removeEdgesLongerThan(
+  AdaptContext& ctx, const EdgeLengthLimits& limits, double floorQuality)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::size_t fixed = 0;
+  // A split's halves may still be too long: a few rounds, each on what the previous left.
+  for (int round = 0; round < 3; ++round)
+  {
+    std::vector<std::array<int, 2>> edges;
+    touchedEdges(mesh, 0, edges);
+    std::vector<std::pair<double, std::array<int, 2>>> longE;
+    for (const auto& e : edges)
+    {
+      const double l = ctx.edgeLength(e[0], e[1]);
+      if (l > limits.longest)
+      {
+        longE.push_back({ -l, e });
+      }
+    }
+    std::sort(longE.begin(), longE.end());
+    std::size_t removed = 0;
+    for (const auto& [l, e] : longE)
+    {
+      (void)l;
+      ctx.poll();
+      if (mesh.points.size() >= ctx.maxVertices)
+      {
+        return fixed;
+      }
+      const int a = e[0], b = e[1];
+      if (mesh.vertexTet[a] < 0 || mesh.vertexTet[b] < 0)
+      {
+        continue;
+      }
+      // The new point may come as close as the shortest edge allowed (the cycles keep 0.5).
+      // Where it would come closer (a long chord passing a vertex), the edge may go by a swap.
+      removed += splitEdge(ctx, a, b, floorQuality, limits.shortest) >= 0 ||
+        removeEdgeBySwap(ctx, a, b, floorQuality, limits);
+    }
+    fixed += removed;
+    if (removed == 0)
+    {
+      break;
+    }
+  }
+  return fixed;
+}
+
 namespace
 {
 /// Adds the wall time since the last lap to one of the stats' operator totals.

@@ -66,6 +66,13 @@ std::size_t removeSliverVertices(AdaptContext& ctx, double qualityBelow);
 std::size_t removeEdgesShorterThan(
   AdaptContext& ctx, const EdgeLengthLimits& limits, double floorQuality);
 
+/// Last resort for edges still longer than `limits.longest` after the cycles (longest first,
+/// up to three rounds): a split whose point keeps `limits.shortest` from the shell vertices
+/// (the cycles keep 0.5) and whose new tets keep quality `floorQuality`, else, for an interior
+/// edge, an edge swap removing it whose new tets keep that quality. Returns the edges removed.
+std::size_t removeEdgesLongerThan(
+  AdaptContext& ctx, const EdgeLengthLimits& limits, double floorQuality);
+
 /// Removes the given interior vertices by collapsing each onto a neighbour (nearest first)
 /// when the new tets have quality > minQuality and edges <= maxLength.
 std::size_t removeVertices(

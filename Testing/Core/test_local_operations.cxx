@@ -544,6 +544,73 @@ TEST(MeshOptimization, RemoveEdgesShorterThanLengthensOrCollapsesTheLastShortEdg
   EXPECT_EQ(removeEdgesShorterThan(f.ctx, limits, 0.05), 0u) << "nothing left to do";
 }
 
+namespace
+{
+std::size_t edgesLongerThan(BoxFixture& f, double longest)
+{
+  std::vector<std::array<int, 2>> edges;
+  f.mesh.edges(edges);
+  std::size_t n = 0;
+  for (const auto& e : edges)
+  {
+    n += f.ctx.edgeLength(e[0], e[1]) > longest ? 1 : 0;
+  }
+  return n;
+}
+} // namespace
+
+TEST(MeshOptimization, RemoveEdgesLongerThanSplitsTheLastLongEdges)
+{
+  BoxFixture f; // unit-length grid edges; each cube's body diagonal is sqrt(3) long
+  f.ctx.maxVertices = 1000;
+  const EdgeLengthLimits limits{ 0.4, 1.5 };
+  const std::size_t diagonals = edgesLongerThan(f, limits.longest);
+  ASSERT_EQ(diagonals, 64u);
+  const std::size_t vertices = f.mesh.points.size();
+  EXPECT_EQ(removeEdgesLongerThan(f.ctx, limits, 0.05), diagonals);
+  EXPECT_EQ(edgesLongerThan(f, limits.longest), 0u);
+  EXPECT_EQ(f.mesh.points.size(), vertices + diagonals) << "each split at the cube's centre";
+  f.expectValid();
+  EXPECT_EQ(removeEdgesLongerThan(f.ctx, limits, 0.05), 0u) << "nothing left to do";
+}
+
+TEST(MeshOptimization, RemoveEdgesLongerThanSwapsWhereTheSplitPointWouldBeTooClose)
+{
+  // Three tets around the edge a = (0, 0, -1), b = (0, 0, 1), of length 2 in the unit metric;
+  // its midpoint is 0.5 from each ring point, closer than the shortest edge allowed, so the
+  // edge goes by the 3-2 swap (two tets on the ring triangle; no new edge).
+  const std::vector<Vec3> points{ Vec3(0, 0, -1), Vec3(0, 0, 1), Vec3(0.5, 0, 0),
+    Vec3(-0.25, 0.433, 0), Vec3(-0.25, -0.433, 0) };
+  std::vector<std::array<int, 4>> tets{ { { 0, 1, 2, 3 } }, { { 0, 1, 3, 4 } },
+    { { 0, 1, 4, 2 } } };
+  for (auto& t : tets)
+  {
+    if (tetVolume(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0.0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+  MutableTetMesh mesh;
+  ASSERT_TRUE(mesh.build(points, tets, nullptr));
+  AnalyticMetric metric{ AnalyticMetricKind::Uniform, 1.0, 1.0 };
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    mesh.setMetric(static_cast<int>(v), metric.at(points[v]));
+  }
+  BoundaryModel boundary;
+  boundary.build(mesh, 30.0, nullptr, nullptr);
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, metric, options, stats, progress };
+  ctx.maxVertices = 100;
+  const EdgeLengthLimits limits{ 0.9, 1.5 };
+  EXPECT_EQ(removeEdgesLongerThan(ctx, limits, 0.05), 1u);
+  EXPECT_EQ(mesh.liveTetCount(), 2u);
+  EXPECT_LT(mesh.localIndex(mesh.vertexTet[0], 1), 0) << "a and b no longer share a tet";
+  EXPECT_EQ(mesh.points.size(), points.size()) << "no split";
+}
+
 TEST(WallTraces, ARayMeetsAWallAtARightAngleWithinReach)
 {
   BoxFixture f; // h = 0.25: one step of spacing 1 is 0.25
