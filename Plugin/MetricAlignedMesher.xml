@@ -60,7 +60,11 @@
           lattice, 75% where the principal frame turns), the lattice is grown twice: the second time into the
           optimised first result emptied of its interior points, against its optimised
           surface (summary "lattice_refilled"; the second fill is more regular, for up to
-          twice the time). Default Orthogonal.
+          twice the time). Orthogonal trades edges in band for orientation: where the
+          principal frame is straight it gives about 60% aligned edges at 94-97% in band; where
+          the frame turns (curved layers, Hessian metrics) 86-88% in band and 12-28% aligned,
+          against 93-97% and 5-15% with Standard. Choose Standard when edge lengths matter more
+          than orientation. Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InputPoints" label="Input Points" command="SetInputPoints"
