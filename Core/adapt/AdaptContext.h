@@ -115,6 +115,12 @@ public:
 
   /// Scratch list for operators (not state between calls).
   std::vector<int> scratchVertices;
+  /// Scratch of one cavity insertion (CavityInsertion.cxx): whether each cavity boundary face
+  /// (tet, local face) with the new point in place of its opposite vertex makes a sound tet,
+  /// valid where faceSoundStamp[tet] == faceSoundCall (not state between calls).
+  std::vector<std::uint32_t> faceSoundStamp;
+  std::vector<std::array<signed char, 4>> faceSound;
+  std::uint32_t faceSoundCall = 0;
 
   /// Tag of a boundary vertex (from a tagged face of its ball), -1 if none.
   int surfaceTag(int v);

@@ -20,8 +20,8 @@ int locatePoint(MutableTetMesh& mesh, const Vec3& p, int start)
   {
     const auto& v = mesh.tets[t];
     int next = -2;
-    const std::array<const Vec3*, 4> corners{ { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]],
-      &mesh.points[v[3]] } };
+    const std::array<const Vec3*, 4> corners{ { &mesh.points[v[0]], &mesh.points[v[1]],
+      &mesh.points[v[2]], &mesh.points[v[3]] } };
     for (int k = 0; k < 4; ++k)
     {
       const int i = (k + step) & 3;
@@ -83,8 +83,8 @@ constexpr int kSingleShrinkRounds = 8;
 /// third passes at 11.2 deg, 96.1% in band (one per round: 19.5 deg, 95.4%).
 constexpr int kLatticeSingleShrinkRounds = 30;
 
-InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance, int* newVertex,
-  std::vector<int>* newTets, double weight)
+InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double minDistance,
+  int* newVertex, std::vector<int>* newTets, double weight)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const int t0 = locatePoint(mesh, p, start);
@@ -146,6 +146,32 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
   // Cavities of thousands of flat tets (a coarse volume between a refined surface: cube-linear
   // from a 10^3 box through the CLI) took up to 100 rounds over the whole cavity each: 15-20 s
   // of placement instead of 3. Lattice nodes (AdaptContext::latticeCavities) wait longer.
+  // A boundary face's soundness depends only on its tet and p, and the shrink rounds see the
+  // same faces again and again: each is tested once per insertion.
+  if (++ctx.faceSoundCall == 0)
+  {
+    std::fill(ctx.faceSoundStamp.begin(), ctx.faceSoundStamp.end(), 0u);
+    ctx.faceSoundCall = 1;
+  }
+  ctx.faceSoundStamp.resize(mesh.tets.size(), 0u);
+  ctx.faceSound.resize(mesh.tets.size());
+  auto soundFace = [&](int t, int i)
+  {
+    if (ctx.faceSoundStamp[t] != ctx.faceSoundCall)
+    {
+      ctx.faceSoundStamp[t] = ctx.faceSoundCall;
+      ctx.faceSound[t] = { { -1, -1, -1, -1 } };
+    }
+    signed char& known = ctx.faceSound[t][i];
+    if (known < 0)
+    {
+      std::array<Vec3, 4> q{ { mesh.points[mesh.tets[t][0]], mesh.points[mesh.tets[t][1]],
+        mesh.points[mesh.tets[t][2]], mesh.points[mesh.tets[t][3]] } };
+      q[i] = p;
+      known = isSoundTet(q[0], q[1], q[2], q[3]) ? 1 : 0;
+    }
+    return known == 1;
+  };
   std::vector<int> faceVerts, offending;
   for (int round = 0; round < 100; ++round)
   {
@@ -156,7 +182,8 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     }
     faceVerts.clear();
     offending.clear();
-    const bool batch = round >= (ctx.latticeCavities ? kLatticeSingleShrinkRounds : kSingleShrinkRounds);
+    const bool batch =
+      round >= (ctx.latticeCavities ? kLatticeSingleShrinkRounds : kSingleShrinkRounds);
     for (int t : cavity)
     {
       if (!batch && !offending.empty())
@@ -170,10 +197,7 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
         {
           continue;
         }
-        std::array<Vec3, 4> q{ { mesh.points[mesh.tets[t][0]], mesh.points[mesh.tets[t][1]],
-          mesh.points[mesh.tets[t][2]], mesh.points[mesh.tets[t][3]] } };
-        q[i] = p;
-        if (!isSoundTet(q[0], q[1], q[2], q[3]))
+        if (!soundFace(t, i))
         {
           offending.push_back(t);
           break;
@@ -235,7 +259,9 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
     {
       mesh.tetStamp[t] = os;
     }
-    cavity.erase(std::remove_if(cavity.begin(), cavity.end(), [&](int t) { return mesh.tetStamp[t] == os; }), cavity.end());
+    cavity.erase(
+      std::remove_if(cavity.begin(), cavity.end(), [&](int t) { return mesh.tetStamp[t] == os; }),
+      cavity.end());
     // Keep the cavity connected to t0.
     const unsigned rs = mesh.nextStamp();
     for (int t : cavity)
