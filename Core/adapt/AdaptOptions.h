@@ -65,6 +65,11 @@ struct AdaptOptions
   bool surfaceFlips = true;
   /// Hard cap on vertices created, relative to the predicted count (no runaway).
   double vertexCapFactor = 8.0;
+  /// Cap on the points the surface splits make, relative to the surface's predicted count
+  /// (SurfaceAdaptation.h): midpoint splits refine isotropically, so a metric far finer
+  /// across the surface than along it would otherwise make points without end. 10: the
+  /// benchmark and geometry cases make at most 3.4x their prediction before the collapses.
+  double surfaceVertexCapFactor = 10.0;
 };
 
 } // namespace metricalign

@@ -64,6 +64,9 @@ struct AdaptStats
   double maxEdgeLength = 0.0;
   /// Which target was not met and where (coordinates of the worst element).
   std::vector<std::string> targetsNotMet;
+  /// Set when the surface splits stopped at their point budget (SurfaceAdaptation.h): the
+  /// metric across the surface is finer than the input's triangulation can follow.
+  std::string surfaceBudgetMessage;
 
   double secondsOf(const std::string& stage) const;
   std::string toJson() const;

@@ -160,6 +160,10 @@ void summarise(AdaptContext& ctx)
   st.minQuality = nt ? qmin : 0.0;
   st.meanQuality = nt ? qsum / static_cast<double>(nt) : 0.0;
   st.targetsNotMet.clear();
+  if (!st.surfaceBudgetMessage.empty())
+  {
+    st.targetsNotMet.push_back(st.surfaceBudgetMessage);
+  }
   std::ostringstream o;
   o.precision(4);
   // A lattice is held to the orthogonal placement's own targets (every edge in [0.4, 2.5],

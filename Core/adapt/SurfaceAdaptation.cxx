@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace metricalign
 {
@@ -43,6 +44,72 @@ void boundaryEdges(const MutableTetMesh& mesh, std::vector<std::array<int, 2>>& 
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
+namespace
+{
+/// Mean over a triangle of exp(y), y interpolated linearly from its corner values: the area
+/// density of a log-Euclidean interpolated metric, whose corners may differ by orders of
+/// magnitude (an arithmetic mean of the corners then overestimates by as much). Sampled on a
+/// barycentric grid.
+double meanOfInterpolatedExp(const std::array<double, 3>& y)
+{
+  constexpr int n = 6;
+  double sum = 0.0;
+  int count = 0;
+  for (int i = 0; i <= n; ++i)
+  {
+    for (int j = 0; i + j <= n; ++j)
+    {
+      const int k = n - i - j;
+      sum += std::exp((i * y[0] + j * y[1] + k * y[2]) / n);
+      ++count;
+    }
+  }
+  return sum / count;
+}
+} // namespace
+
+double predictSurfaceVertexCount(const MutableTetMesh& mesh)
+{
+  double area = 0.0;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    if (mesh.tets[t][0] < 0)
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (mesh.faceTag[t][i] < 0)
+      {
+        continue;
+      }
+      std::array<int, 3> f{};
+      int k = 0;
+      for (int j = 0; j < 4; ++j)
+      {
+        if (j != i)
+        {
+          f[k++] = mesh.tets[t][j];
+        }
+      }
+      const Vec3 u = mesh.points[f[1]] - mesh.points[f[0]];
+      const Vec3 v = mesh.points[f[2]] - mesh.points[f[0]];
+      // An interface face is seen from both sides: half from each.
+      const double weight = mesh.neighbours[t][i] >= 0 ? 0.5 : 1.0;
+      std::array<double, 3> logArea{};
+      for (int c = 0; c < 3; ++c)
+      {
+        const Mat3 M = mesh.metrics[f[c]].matrix();
+        const double uu = u.dot(M * u), uv = u.dot(M * v), vv = v.dot(M * v);
+        logArea[c] = std::log(std::max(1e-300, 0.5 * std::sqrt(std::max(0.0, uu * vv - uv * uv))));
+      }
+      area += weight * meanOfInterpolatedExp(logArea);
+    }
+  }
+  const double unitTriangle = std::sqrt(3.0) / 4.0;
+  return 0.5 * area / unitTriangle;
+}
+
 void adaptSurface(AdaptContext& ctx)
 {
   if (ctx.options.keepInputBoundary)
@@ -52,6 +119,9 @@ void adaptSurface(AdaptContext& ctx)
   MutableTetMesh& mesh = ctx.mesh;
   std::vector<std::array<int, 2>> edges;
   const double longEdge = std::sqrt(2.0);
+  const double predicted = predictSurfaceVertexCount(mesh);
+  const std::size_t budget = mesh.points.size() +
+    static_cast<std::size_t>(std::max(1000.0, ctx.options.surfaceVertexCapFactor * predicted));
   for (int pass = 0; pass < 60; ++pass)
   {
     boundaryEdges(mesh, edges);
@@ -74,9 +144,20 @@ void adaptSurface(AdaptContext& ctx)
     {
       ctx.poll();
       (void)negL;
+      if (mesh.points.size() >= budget)
+      {
+        std::ostringstream o;
+        o.precision(3);
+        o << "boundary surface: the splits stopped at " << mesh.points.size()
+          << " points (the metric asks for about " << predicted
+          << " on the surface): it is much finer across the surface than the input's "
+             "triangulation can follow; the surface is left coarser than the metric";
+        ctx.stats.surfaceBudgetMessage = o.str();
+        break;
+      }
       done += splitEdge(ctx, e[0], e[1], 0.0) >= 0 ? 1 : 0;
     }
-    if (done == 0)
+    if (done == 0 || !ctx.stats.surfaceBudgetMessage.empty())
     {
       break;
     }
@@ -104,7 +185,8 @@ void adaptSurface(AdaptContext& ctx)
       {
         continue;
       }
-      if (collapseEdge(ctx, e[0], e[1], 1e-3, longEdge) || collapseEdge(ctx, e[1], e[0], 1e-3, longEdge))
+      if (collapseEdge(ctx, e[0], e[1], 1e-3, longEdge) ||
+        collapseEdge(ctx, e[1], e[0], 1e-3, longEdge))
       {
         ++done;
       }

@@ -1,0 +1,98 @@
+// Tests of the boundary surface adaptation (SurfaceAdaptation.h): its predicted point count
+// and the point budget that stops the splits where the metric is far finer across the surface
+// than its triangulation can follow.
+#include "test_adapt_meshes.h"
+
+#include "adapt/AdaptContext.h"
+#include "adapt/BoundaryModel.h"
+#include "adapt/SurfaceAdaptation.h"
+#include "metric/AnalyticMetric.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace metricalign;
+
+namespace
+{
+/// A 4^3 box with its boundary model and the given metric.
+struct SurfaceFixture
+{
+  testmesh::Mesh box = testmesh::box(4, 4, 4);
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AnalyticMetric metric;
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, metric, options, stats, progress };
+
+  explicit SurfaceFixture(const AnalyticMetric& m)
+    : metric(m)
+  {
+    EXPECT_TRUE(mesh.build(box.points, box.tets, nullptr));
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    {
+      mesh.setMetric(static_cast<int>(v), metric.at(mesh.points[v]));
+    }
+    boundary.build(mesh, 30.0, nullptr, nullptr);
+    ctx.maxVertices = 10000000;
+  }
+};
+} // namespace
+
+TEST(SurfaceAdaptation, PredictsThePointsOfAUniformSurface)
+{
+  // The unit box's surface (area 6) in a uniform metric h = 0.05: 6 / (h^2 sqrt(3)/4)
+  // unit equilateral triangles, about half as many points.
+  SurfaceFixture f(AnalyticMetric(AnalyticMetricKind::Uniform, 0.05, 0.05));
+  const double expected = 0.5 * 6.0 / (0.05 * 0.05 * std::sqrt(3.0) / 4.0);
+  EXPECT_NEAR(predictSurfaceVertexCount(f.mesh), expected, 1e-6 * expected);
+}
+
+TEST(SurfaceAdaptation, AFollowableMetricDoesNotReachTheBudget)
+{
+  SurfaceFixture f(AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.01, 0.1));
+  adaptSurface(f.ctx);
+  EXPECT_TRUE(f.stats.surfaceBudgetMessage.empty()) << f.stats.surfaceBudgetMessage;
+}
+
+TEST(SurfaceAdaptation, SplitsStopAtTheBudgetWhereTheMetricIsFinerAcrossThanTheSurfaceFollows)
+{
+  // A curved 10^4:1 layer (polar-1, h = 1e-5 across the cylinder r = 0.5, 0.1 along) over a
+  // 4^3 box's triangulation: where it crosses the faces z = 0 and z = 1, midpoint splits
+  // refine isotropically around it and would not end.
+  // (This one ends near 150k points; a tight cap keeps the test short.)
+  SurfaceFixture f(AnalyticMetric(AnalyticMetricKind::Polar1, 1e-5, 0.1));
+  const std::size_t before = f.mesh.points.size();
+  const double predicted = predictSurfaceVertexCount(f.mesh);
+  f.options.surfaceVertexCapFactor = 5000.0 / predicted;
+  adaptSurface(f.ctx);
+  EXPECT_FALSE(f.stats.surfaceBudgetMessage.empty());
+  EXPECT_NE(f.stats.surfaceBudgetMessage.find("boundary surface"), std::string::npos);
+  const double budget = std::max(1000.0, f.options.surfaceVertexCapFactor * predicted);
+  EXPECT_LE(static_cast<double>(f.mesh.points.size()), static_cast<double>(before) + budget);
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  std::vector<int> remap(f.mesh.points.size(), -1);
+  for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+  {
+    if (f.mesh.vertexTet[v] >= 0)
+    {
+      remap[v] = static_cast<int>(points.size());
+      points.push_back(f.mesh.points[v]);
+    }
+  }
+  for (std::size_t t = 0; t < f.mesh.tets.size(); ++t)
+  {
+    if (f.mesh.alive(static_cast<int>(t)))
+    {
+      const auto& v = f.mesh.tets[t];
+      tets.push_back({ { remap[v[0]], remap[v[1]], remap[v[2]], remap[v[3]] } });
+    }
+  }
+  const testmesh::Validity validity = testmesh::checkValidity(points, tets);
+  EXPECT_EQ(validity.nonPositive, 0u);
+  EXPECT_EQ(validity.nonManifold, 0u);
+}
