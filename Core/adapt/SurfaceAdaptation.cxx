@@ -10,9 +10,12 @@
 namespace metricalign
 {
 
-void boundaryEdges(const MutableTetMesh& mesh, std::vector<std::array<int, 2>>& out)
+namespace
 {
-  out.clear();
+/// Calls fn(t, i, f) for each boundary face (tet t's tagged face i, vertices f).
+template <class Fn>
+void forEachBoundaryFace(const MutableTetMesh& mesh, Fn fn)
+{
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
   {
     if (mesh.tets[t][0] < 0)
@@ -34,18 +37,11 @@ void boundaryEdges(const MutableTetMesh& mesh, std::vector<std::array<int, 2>>& 
           f[k++] = mesh.tets[t][j];
         }
       }
-      for (int e = 0; e < 3; ++e)
-      {
-        out.push_back({ { std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3]) } });
-      }
+      fn(static_cast<int>(t), i, f);
     }
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
 }
 
-namespace
-{
 /// Mean over a triangle of exp(y), y interpolated linearly from its corner values: the area
 /// density of a log-Euclidean interpolated metric, whose corners may differ by orders of
 /// magnitude (an arithmetic mean of the corners then overestimates by as much). Sampled on a
@@ -68,30 +64,27 @@ double meanOfInterpolatedExp(const std::array<double, 3>& y)
 }
 } // namespace
 
+void boundaryEdges(const MutableTetMesh& mesh, std::vector<std::array<int, 2>>& out)
+{
+  out.clear();
+  forEachBoundaryFace(mesh,
+    [&](int, int, const std::array<int, 3>& f)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        out.push_back({ { std::min(f[e], f[(e + 1) % 3]), std::max(f[e], f[(e + 1) % 3]) } });
+      }
+    });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
 double predictSurfaceVertexCount(const MutableTetMesh& mesh)
 {
   double area = 0.0;
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-  {
-    if (mesh.tets[t][0] < 0)
+  forEachBoundaryFace(mesh,
+    [&](int t, int i, const std::array<int, 3>& f)
     {
-      continue;
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      if (mesh.faceTag[t][i] < 0)
-      {
-        continue;
-      }
-      std::array<int, 3> f{};
-      int k = 0;
-      for (int j = 0; j < 4; ++j)
-      {
-        if (j != i)
-        {
-          f[k++] = mesh.tets[t][j];
-        }
-      }
       const Vec3 u = mesh.points[f[1]] - mesh.points[f[0]];
       const Vec3 v = mesh.points[f[2]] - mesh.points[f[0]];
       // An interface face is seen from both sides: half from each.
@@ -104,8 +97,7 @@ double predictSurfaceVertexCount(const MutableTetMesh& mesh)
         logArea[c] = std::log(std::max(1e-300, 0.5 * std::sqrt(std::max(0.0, uu * vv - uv * uv))));
       }
       area += weight * meanOfInterpolatedExp(logArea);
-    }
-  }
+    });
   const double unitTriangle = std::sqrt(3.0) / 4.0;
   return 0.5 * area / unitTriangle;
 }
