@@ -99,6 +99,10 @@ constexpr double kLastResortFloorQuality = 0.1;
 /// unchanged in 4 and fell in one second pass (from a different first-pass output); 0.3
 /// raised fewer.
 constexpr double kRepairBelowQuality = 0.4;
+/// A metric size above this multiple of the domain's bounding-box diagonal cannot be met by
+/// any tet of the domain; the summary says so (a robustness sweep's hx = hy = 20 in a unit box
+/// gave Q 3e-8 with no word of why).
+constexpr double kMetricLargerThanDomainRatio = 4.0;
 
 std::string where(const Vec3& p)
 {
@@ -160,6 +164,10 @@ void summarise(AdaptContext& ctx)
   st.minQuality = nt ? qmin : 0.0;
   st.meanQuality = nt ? qsum / static_cast<double>(nt) : 0.0;
   st.targetsNotMet.clear();
+  if (!st.metricLargerThanDomain.empty())
+  {
+    st.targetsNotMet.push_back(st.metricLargerThanDomain);
+  }
   if (!st.surfaceBudgetMessage.empty())
   {
     st.targetsNotMet.push_back(st.surfaceBudgetMessage);
@@ -287,6 +295,41 @@ bool decideInputPoints(AdaptContext& ctx)
   return stats.inputPointsKept;
 }
 } // namespace
+
+std::string metricLargerThanDomain(const std::vector<Vec3>& points, const std::vector<Metric>& metrics)
+{
+  if (points.empty())
+  {
+    return {};
+  }
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double diagonal = (hi - lo).norm();
+  double largest = 0.0;
+  for (const Metric& m : metrics)
+  {
+    const MetricEigen e = decompose(m);
+    if (e.lambda[2] > 0.0)
+    {
+      largest = std::max(largest, 1.0 / std::sqrt(e.lambda[2]));
+    }
+  }
+  if (!(largest > kMetricLargerThanDomainRatio * diagonal))
+  {
+    return {};
+  }
+  std::ostringstream o;
+  o.precision(4);
+  o << "metric: its largest size " << largest << " is " << largest / diagonal
+    << "x the domain's bounding-box diagonal " << diagonal
+    << ": no tet can be unit along that direction, expect flat, poor tets (clamp the sizes to "
+       "the domain, e.g. Metric From Field's maximum size)";
+  return o.str();
+}
 
 double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
   const std::vector<Metric>& vertexMetrics)
@@ -452,6 +495,7 @@ AdaptResult adaptMesh(
       }
       mesh.setMetric(static_cast<int>(v), m);
     }
+    stats.metricLargerThanDomain = metricLargerThanDomain(pts, mesh.metrics);
     stats.predictedTets = predictTetCount(pts, tets, mesh.metrics);
     if (stats.predictedTets > options.maxPredictedTets && !options.allowLargeOutput)
     {

@@ -67,6 +67,11 @@ struct AdaptResult
   AdaptStats stats;
 };
 
+/// Empty, or a message when the metric's largest size exceeds the points' bounding-box diagonal
+/// 4 times over (no tet of the domain can be unit along it).
+std::string metricLargerThanDomain(
+  const std::vector<Vec3>& points, const std::vector<Metric>& metrics);
+
 /// Predicted output tet count 8.49 x sum_tets |V| mean(sqrt det M at the vertices).
 double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::array<int, 4>>& tets,
   const std::vector<Metric>& vertexMetrics);

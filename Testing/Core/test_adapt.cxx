@@ -555,3 +555,14 @@ TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
   // ...while the interior was refined.
   EXPECT_GT(r.tets.size(), 3u * cube.tets.size());
 }
+
+TEST(AdaptMesh, NamesAMetricLargerThanTheDomain)
+{
+  const std::vector<Vec3> points{ Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1) };
+  // Sizes 20, 20, 0.002 in a domain of diagonal sqrt(2): no tet can be unit along x or y.
+  const std::vector<Metric> tooLarge(4, Metric::fromSizes(Vec3(20, 20, 0.002), Mat3::Identity()));
+  const std::string message = metricLargerThanDomain(points, tooLarge);
+  EXPECT_NE(message.find("largest size 20"), std::string::npos) << message;
+  const std::vector<Metric> fits(4, Metric::fromSizes(Vec3(1, 1, 0.002), Mat3::Identity()));
+  EXPECT_TRUE(metricLargerThanDomain(points, fits).empty());
+}
