@@ -194,6 +194,22 @@ bool bestRingTriangulation(AdaptContext& ctx, int a, int b, const std::vector<in
 
 namespace
 {
+/// The quality a reconnection of `shell` must beat: `floorQuality` when it is >= 0 (a last
+/// resort), else the shell's own worst tet.
+double floorOrWorst(AdaptContext& ctx, const std::vector<int>& shell, double floorQuality)
+{
+  if (floorQuality >= 0.0)
+  {
+    return floorQuality;
+  }
+  double worst = 1e300;
+  for (int t : shell)
+  {
+    worst = std::min(worst, ctx.tetQuality(t));
+  }
+  return worst;
+}
+
 /// True when every edge of `added` that no tet of `removed` had is within the limits.
 bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
   const std::vector<NewTet>& added, const EdgeLengthLimits& limits)
@@ -244,15 +260,7 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
   {
     return false;
   }
-  double oldMin = floorQuality;
-  if (oldMin < 0.0)
-  {
-    oldMin = 1e300;
-    for (int t : shell)
-    {
-      oldMin = std::min(oldMin, ctx.tetQuality(t));
-    }
-  }
+  const double oldMin = floorOrWorst(ctx, shell, floorQuality);
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
     !newEdgesAllowed(ctx, shell, added, limits))
@@ -476,15 +484,7 @@ bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& s
   double floorQuality)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  double oldMin = floorQuality;
-  if (oldMin < 0.0)
-  {
-    oldMin = 1e300;
-    for (int t : shell)
-    {
-      oldMin = std::min(oldMin, ctx.tetQuality(t));
-    }
-  }
+  const double oldMin = floorOrWorst(ctx, shell, floorQuality);
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
     !newEdgesAllowed(ctx, shell, added, limits))

@@ -12,6 +12,7 @@
 #include "adapt/VolumePlacement.h"
 #include "adapt/WorstTetRepair.h"
 #include "mesh/TetMesh.h"
+#include "metric/MetricBounds.h"
 
 #include <algorithm>
 #include <chrono>
@@ -296,7 +297,8 @@ bool decideInputPoints(AdaptContext& ctx)
 }
 } // namespace
 
-std::string metricLargerThanDomain(const std::vector<Vec3>& points, const std::vector<Metric>& metrics)
+std::string metricLargerThanDomain(
+  const std::vector<Vec3>& points, const std::vector<Metric>& metrics)
 {
   if (points.empty())
   {
@@ -309,15 +311,7 @@ std::string metricLargerThanDomain(const std::vector<Vec3>& points, const std::v
     hi = hi.cwiseMax(p);
   }
   const double diagonal = (hi - lo).norm();
-  double largest = 0.0;
-  for (const Metric& m : metrics)
-  {
-    const MetricEigen e = decompose(m);
-    if (e.lambda[2] > 0.0)
-    {
-      largest = std::max(largest, 1.0 / std::sqrt(e.lambda[2]));
-    }
-  }
+  const double largest = measureRange(metrics.data(), metrics.size()).hMax;
   if (!(largest > kMetricLargerThanDomainRatio * diagonal))
   {
     return {};
