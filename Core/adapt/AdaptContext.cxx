@@ -12,7 +12,8 @@ namespace
 /// v^T M v from the six components (VTK order XX, YY, ZZ, XY, YZ, XZ), as Metric::lengthSquared.
 inline double lengthSq(const Metric& M, double x, double y, double z)
 {
-  return M[0] * x * x + M[1] * y * y + M[2] * z * z + 2.0 * (M[3] * x * y + M[4] * y * z + M[5] * x * z);
+  return M[0] * x * x + M[1] * y * y + M[2] * z * z +
+    2.0 * (M[3] * x * y + M[4] * y * z + M[5] * x * z);
 }
 } // namespace
 
@@ -20,8 +21,8 @@ namespace
 {
 /// Normalised metric volume V sqrt(det M_max) / V_eq and (1/6) sum of squared metric edge
 /// lengths; {0, 0} when the tet is not certainly positive or flat.
-std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
-  const std::array<double, 4>& sqrtDet)
+std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p,
+  const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet)
 {
   // One pass over the six edge vectors: the certified sign (isSoundTet's orient3dSign with
   // a = p0), the flatness test and the metric lengths share them (the quality is evaluated
@@ -35,7 +36,8 @@ std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p, const 
   const double cxdy = cx * dy, cydx = cy * dx;
   const double det = bx * (cydz - czdy) + by * (czdx - cxdz) + bz * (cxdy - cydx);
   const double permanent = std::abs(bx) * (std::abs(cydz) + std::abs(czdy)) +
-    std::abs(by) * (std::abs(czdx) + std::abs(cxdz)) + std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
+    std::abs(by) * (std::abs(czdx) + std::abs(cxdz)) +
+    std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
   if (!(det > orient3dErrorBound(permanent)))
   {
     return { { 0.0, 0.0 } };
@@ -72,8 +74,8 @@ std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p, const 
 }
 } // namespace
 
-double AdaptContext::quality(const std::array<const Vec3*, 4>& p, const std::array<const Metric*, 4>& m,
-  const std::array<double, 4>& sqrtDet)
+double AdaptContext::quality(const std::array<const Vec3*, 4>& p,
+  const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet)
 {
   const auto [vm, s6] = meanRatioTerms(p, m, sqrtDet);
   if (!(vm > 0.0) || !(s6 > 0.0))
@@ -98,7 +100,8 @@ double AdaptContext::qualityCubed(const std::array<int, 4>& v) const
 
 double AdaptContext::quality(const std::array<int, 4>& v) const
 {
-  return quality({ { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
+  return quality(
+    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
     { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
     { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
 }
@@ -163,6 +166,16 @@ int AdaptContext::surfaceTag(int v)
     }
   }
   return -1;
+}
+
+void AdaptContext::countVertexBudget()
+{
+  std::size_t live = 0;
+  for (int t : mesh.vertexTet)
+  {
+    live += t >= 0 ? 1 : 0;
+  }
+  vertexIdLimit = mesh.points.size() + (maxVertices > live ? maxVertices - live : 0);
 }
 
 } // namespace metricalign

@@ -39,7 +39,26 @@ public:
   AdaptStats& stats;
   ProgressObserver& progress;
   const char* stage = "";
+  /// Cap on the live vertices (a metric the operators cannot follow must not run away).
   std::size_t maxVertices = 0;
+  /// Vertex ids may grow up to this (countVertexBudget): ids of removed vertices are not
+  /// reused, and a split / collapse churn of 10^5 left a re-placement no room under a cap on
+  /// ids (a 10^4:1 slab: its second fill placed nothing, 5k vertices for 17k).
+  std::size_t vertexIdLimit = 0;
+  /// Re-counts the live vertices and sets vertexIdLimit so that maxVertices live ones fit.
+  /// O(vertices): at the start of each stage or round, not per insertion.
+  void countVertexBudget();
+  /// True (and noted in the stats) when no vertex may be added.
+  bool atVertexCap()
+  {
+    const bool at = mesh.points.size() >= vertexIdLimit;
+    stats.vertexCapReached = stats.vertexCapReached || at;
+    return at;
+  }
+  std::size_t verticesLeft() const
+  {
+    return vertexIdLimit > mesh.points.size() ? vertexIdLimit - mesh.points.size() : 0;
+  }
   /// Input interior points are removed after placement: they do not block candidates.
   std::size_t inputVertexCount = 0;
   bool transient(int v) const

@@ -63,7 +63,7 @@ struct AdaptOptions
   /// Surface flips (boundary edge swaps within planar patches, faces coplanar within 2 deg)
   /// during optimisation.
   bool surfaceFlips = true;
-  /// Hard cap on vertices created, relative to the predicted count (no runaway).
+  /// Hard cap on live vertices, relative to the predicted count (no runaway).
   double vertexCapFactor = 8.0;
   /// Cap on the points the surface splits make, relative to the surface's predicted count
   /// (SurfaceAdaptation.h): midpoint splits refine isotropically, so a metric far finer

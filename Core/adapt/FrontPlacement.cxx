@@ -34,7 +34,8 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
   }
   std::size_t inserted = 0;
   std::vector<int> newTets;
-  while (!front.empty() && mesh.points.size() < ctx.maxVertices)
+  ctx.countVertexBudget();
+  while (!front.empty() && !ctx.atVertexCap())
   {
     ctx.poll();
     const FrontFace f = front.front();

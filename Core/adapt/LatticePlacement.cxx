@@ -419,7 +419,7 @@ void floodFrom(AdaptContext& ctx, std::deque<int>& front, double spacing, FloodF
   TryCandidate tryCandidate)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  while (!front.empty() && mesh.points.size() < ctx.maxVertices)
+  while (!front.empty() && !ctx.atVertexCap())
   {
     const int v = front.front();
     front.pop_front();
@@ -469,7 +469,7 @@ std::size_t reseedUnreached(AdaptContext& ctx, double heavy, std::vector<signed 
   auto onLattice = [&](int v)
   { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
   std::size_t inserted = 0;
-  for (int round = 0; round < 50 && mesh.points.size() < ctx.maxVertices; ++round)
+  for (int round = 0; round < 50 && !ctx.atVertexCap(); ++round)
   {
     std::size_t seeded = 0;
     const int nt = static_cast<int>(mesh.tets.size());
@@ -587,6 +587,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     LatticeCavities& operator=(const LatticeCavities&) = delete;
   } latticeCavities(ctx);
   MutableTetMesh& mesh = ctx.mesh;
+  ctx.countVertexBudget();
   // One seed per connected component, so that each component grows one consistent lattice
   // (seeds at every boundary point would grow lattices at incommensurate offsets that
   // collide). The seed is the centroid of the component's tet of densest metric, so the
@@ -678,8 +679,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     seed.tet = lastTet = seedTet;
     seed.p = seedPoint;
     seed.e = seedFrame(ctx.metricAt(seed.p));
-    const std::size_t cap =
-      ctx.maxVertices > mesh.points.size() ? ctx.maxVertices - mesh.points.size() : 0;
+    const std::size_t cap = ctx.verticesLeft();
     std::vector<LatticeNode>& nodes = plan.nodes;
     std::vector<int>& parent = plan.parent;
     std::vector<int>& steps = plan.steps;
@@ -916,7 +916,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     int level = order.empty() ? 0 : coarseness(index[order.front()]);
     for (int n : order)
     {
-      if (mesh.points.size() >= ctx.maxVertices)
+      if (ctx.atVertexCap())
       {
         break;
       }
@@ -936,7 +936,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     }
     for (int n : failed)
     {
-      if (mesh.points.size() < ctx.maxVertices)
+      if (!ctx.atVertexCap())
       {
         insertNode(n, false);
       }

@@ -175,6 +175,14 @@ void summarise(AdaptContext& ctx)
   }
   std::ostringstream o;
   o.precision(4);
+  if (st.vertexCapReached)
+  {
+    o << "vertex cap: the operators stopped at " << ctx.maxVertices << " live vertices ("
+      << ctx.options.vertexCapFactor << "x the " << std::llround(st.predictedTets / 5.0)
+      << " predicted): the metric asks for more points than can be placed and kept; the mesh "
+         "is coarser than the metric where the last splits were refused";
+    st.targetsNotMet.push_back(o.str());
+  }
   // A lattice is held to the orthogonal placement's own targets (every edge in [0.4, 2.5],
   // quality >= 0.2): it trades the band for right angles by design.
   const bool lattice = meshIsLattice(st, ctx.options);

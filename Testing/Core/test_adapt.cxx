@@ -529,6 +529,33 @@ TEST(Adapt, ThinDomainAndStrongAnisotropyStayValid)
   expectValid(run(thin, aniso, PointPlacement::Standard), 1e-5);
 }
 
+TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
+{
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.05, 0.05); // ~13.6k vertices
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &metric;
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  o.vertexCapFactor = 0.2;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, o, np);
+  expectValid(r, 1.0);
+  EXPECT_TRUE(r.stats.vertexCapReached);
+  const double cap = box.points.size() + 0.2 * r.stats.predictedTets / 5.0;
+  EXPECT_LE(static_cast<double>(r.points.size()), cap);
+  EXPECT_GT(static_cast<double>(r.points.size()), 0.8 * cap) << "the cap counts live vertices";
+  const auto named = std::find_if(r.stats.targetsNotMet.begin(), r.stats.targetsNotMet.end(),
+    [](const std::string& m) { return m.find("vertex cap") != std::string::npos; });
+  EXPECT_NE(named, r.stats.targetsNotMet.end());
+  // The default cap leaves room: nothing is named.
+  const AdaptResult free =
+    run(box, AnalyticMetric(AnalyticMetricKind::Uniform, 0.1, 0.1), PointPlacement::Standard);
+  EXPECT_FALSE(free.stats.vertexCapReached);
+}
+
 TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
 {
   const testmesh::Mesh cube = testmesh::box(3, 3, 3);

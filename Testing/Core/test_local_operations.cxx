@@ -559,6 +559,32 @@ std::size_t edgesLongerThan(BoxFixture& f, double longest)
 }
 } // namespace
 
+TEST(AdaptContext, VertexCapCountsLiveVerticesOnly)
+{
+  // Removed vertices keep their ids: a cap on ids would let a split / collapse churn use up
+  // the budget of a later re-placement.
+  BoxFixture f;
+  const std::size_t n = f.mesh.points.size();
+  f.ctx.maxVertices = n + 10;
+  f.ctx.countVertexBudget();
+  EXPECT_EQ(f.ctx.verticesLeft(), 10u);
+  std::vector<int> interior;
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (f.mesh.kind[v] == VertexKind::Interior)
+    {
+      interior.push_back(static_cast<int>(v));
+    }
+  }
+  const std::size_t removed = removeVertices(f.ctx, interior, 0.0, 1e300);
+  ASSERT_GT(removed, 0u);
+  EXPECT_EQ(f.mesh.points.size(), n) << "ids are not reused";
+  f.ctx.countVertexBudget();
+  EXPECT_EQ(f.ctx.verticesLeft(), 10u + removed);
+  EXPECT_FALSE(f.ctx.atVertexCap());
+  f.expectValid();
+}
+
 TEST(MeshOptimization, RemoveEdgesLongerThanSplitsTheLastLongEdges)
 {
   BoxFixture f; // unit-length grid edges; each cube's body diagonal is sqrt(3) long
