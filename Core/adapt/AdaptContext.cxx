@@ -175,7 +175,12 @@ void AdaptContext::countVertexBudget()
   {
     live += t >= 0 ? 1 : 0;
   }
-  vertexIdLimit = mesh.points.size() + (maxVertices > live ? maxVertices - live : 0);
+  const std::size_t left = maxVertices > live ? maxVertices - live : 0;
+  // Below 1% left the cap counts as reached: near it, a recount per few insertions would cost
+  // O(vertices) each.
+  vertexIdLimit = mesh.points.size() + (left * 100 >= maxVertices ? left : 0);
+  idsAtLastCount = mesh.points.size();
+  clockAtLastCount = mesh.changeClock;
 }
 
 } // namespace metricalign

@@ -41,23 +41,32 @@ public:
   const char* stage = "";
   /// Cap on the live vertices (a metric the operators cannot follow must not run away).
   std::size_t maxVertices = 0;
-  /// Vertex ids may grow up to this (countVertexBudget): ids of removed vertices are not
-  /// reused, and a split / collapse churn of 10^5 left a re-placement no room under a cap on
-  /// ids (a 10^4:1 slab: its second fill placed nothing, 5k vertices for 17k).
-  std::size_t vertexIdLimit = 0;
-  /// Re-counts the live vertices and sets vertexIdLimit so that maxVertices live ones fit.
-  /// O(vertices): at the start of each stage or round, not per insertion.
-  void countVertexBudget();
-  /// True (and noted in the stats) when no vertex may be added.
+  /// True (and noted in the stats) when no vertex may be added: maxVertices are live, or
+  /// fewer than 1% of them are left. Removed vertices keep their ids, so ids are compared
+  /// with a limit re-derived from a count of the live vertices whenever they reach it and
+  /// the mesh changed since the last count (a cap on ids let a split / collapse churn of
+  /// 10^5 use up a 10^4:1 slab's budget: its second fill placed nothing, 5k vertices for
+  /// 17k). At the cap, a recount waits for 1% of maxVertices changes: each is O(vertices).
   bool atVertexCap()
   {
+    if (mesh.points.size() >= vertexIdLimit &&
+      (mesh.points.size() != idsAtLastCount ||
+        (mesh.changeClock - clockAtLastCount) * 100 > maxVertices))
+    {
+      countVertexBudget();
+    }
     const bool at = mesh.points.size() >= vertexIdLimit;
-    stats.vertexCapReached = stats.vertexCapReached || at;
+    if (at && stats.vertexCapStage.empty())
+    {
+      stats.vertexCapStage = stage;
+    }
     return at;
   }
-  std::size_t verticesLeft() const
+  /// Vertices that may still be added (from a fresh count).
+  std::size_t verticesLeft()
   {
-    return vertexIdLimit > mesh.points.size() ? vertexIdLimit - mesh.points.size() : 0;
+    countVertexBudget();
+    return vertexIdLimit - mesh.points.size();
   }
   /// Input interior points are removed after placement: they do not block candidates.
   std::size_t inputVertexCount = 0;
@@ -145,6 +154,11 @@ public:
   int surfaceTag(int v);
 
 private:
+  /// Re-counts the live vertices (O(vertices)) and sets vertexIdLimit.
+  void countVertexBudget();
+  std::size_t vertexIdLimit = 0;
+  std::size_t idsAtLastCount = static_cast<std::size_t>(-1);
+  std::uint64_t clockAtLastCount = 0;
   int hint = -1;
   unsigned pollCount = 0;
   std::vector<int> scratch;

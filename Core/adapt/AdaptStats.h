@@ -67,8 +67,9 @@ struct AdaptStats
   /// Set when the surface splits stopped at their point budget (SurfaceAdaptation.h): the
   /// metric across the surface is finer than the input's triangulation can follow.
   std::string surfaceBudgetMessage;
-  /// Set when an operator stopped at the live-vertex cap (AdaptOptions::vertexCapFactor).
-  bool vertexCapReached = false;
+  /// The stage in which an operator first stopped at the live-vertex cap
+  /// (AdaptOptions::vertexCapFactor); empty if none did.
+  std::string vertexCapStage;
   /// Set when a metric size exceeds the domain many times over (MeshAdapter.h).
   std::string metricLargerThanDomain;
 

@@ -34,7 +34,6 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
   }
   std::size_t inserted = 0;
   std::vector<int> newTets;
-  ctx.countVertexBudget();
   while (!front.empty() && !ctx.atVertexCap())
   {
     ctx.poll();

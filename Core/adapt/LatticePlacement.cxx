@@ -587,7 +587,6 @@ std::size_t placeLattice(AdaptContext& ctx)
     LatticeCavities& operator=(const LatticeCavities&) = delete;
   } latticeCavities(ctx);
   MutableTetMesh& mesh = ctx.mesh;
-  ctx.countVertexBudget();
   // One seed per connected component, so that each component grows one consistent lattice
   // (seeds at every boundary point would grow lattices at incommensurate offsets that
   // collide). The seed is the centroid of the component's tet of densest metric, so the

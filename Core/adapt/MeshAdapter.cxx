@@ -175,12 +175,13 @@ void summarise(AdaptContext& ctx)
   }
   std::ostringstream o;
   o.precision(4);
-  if (st.vertexCapReached)
+  if (!st.vertexCapStage.empty())
   {
-    o << "vertex cap: the operators stopped at " << ctx.maxVertices << " live vertices ("
-      << ctx.options.vertexCapFactor << "x the " << std::llround(st.predictedTets / 5.0)
-      << " predicted): the metric asks for more points than can be placed and kept; the mesh "
-         "is coarser than the metric where the last splits were refused";
+    o << "vertex cap: " << ctx.maxVertices << " live vertices (" << ctx.options.vertexCapFactor
+      << "x the " << std::llround(st.predictedTets / 5.0) << " predicted) were reached in the "
+      << st.vertexCapStage
+      << " stage, which refused further points there: the metric asks for more points than "
+         "the operators could place and keep";
     st.targetsNotMet.push_back(o.str());
   }
   // A lattice is held to the orthogonal placement's own targets (every edge in [0.4, 2.5],

@@ -183,7 +183,6 @@ std::size_t removeEdgesLongerThan(
   // A split's halves may still be too long: a few rounds, each on what the previous left.
   for (int round = 0; round < 3; ++round)
   {
-    ctx.countVertexBudget();
     std::vector<std::array<int, 2>> edges;
     touchedEdges(mesh, 0, edges);
     std::vector<std::pair<double, std::array<int, 2>>> longE;
@@ -247,7 +246,6 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
   Lap lap;
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t changes = 0;
-  ctx.countVertexBudget();
   // Only edges with an end changed since the previous lists: the others were tried then in
   // the same surroundings and would fail again.
   const std::uint64_t since = ctx.sweeps.edges;

@@ -116,7 +116,6 @@ void adaptSurface(AdaptContext& ctx)
     static_cast<std::size_t>(std::max(1000.0, ctx.options.surfaceVertexCapFactor * predicted));
   for (int pass = 0; pass < 60; ++pass)
   {
-    ctx.countVertexBudget();
     boundaryEdges(mesh, edges);
     std::vector<std::pair<double, std::array<int, 2>>> todo;
     for (const auto& e : edges)

@@ -543,7 +543,7 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
   NullProgress np;
   const AdaptResult r = adaptMesh(in, o, np);
   expectValid(r, 1.0);
-  EXPECT_TRUE(r.stats.vertexCapReached);
+  EXPECT_FALSE(r.stats.vertexCapStage.empty());
   const double cap = box.points.size() + 0.2 * r.stats.predictedTets / 5.0;
   EXPECT_LE(static_cast<double>(r.points.size()), cap);
   EXPECT_GT(static_cast<double>(r.points.size()), 0.8 * cap) << "the cap counts live vertices";
@@ -553,7 +553,7 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
   // The default cap leaves room: nothing is named.
   const AdaptResult free =
     run(box, AnalyticMetric(AnalyticMetricKind::Uniform, 0.1, 0.1), PointPlacement::Standard);
-  EXPECT_FALSE(free.stats.vertexCapReached);
+  EXPECT_TRUE(free.stats.vertexCapStage.empty()) << free.stats.vertexCapStage;
 }
 
 TEST(Adapt, KeepInputBoundaryFreezesTheSurface)

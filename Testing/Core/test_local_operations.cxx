@@ -566,7 +566,6 @@ TEST(AdaptContext, VertexCapCountsLiveVerticesOnly)
   BoxFixture f;
   const std::size_t n = f.mesh.points.size();
   f.ctx.maxVertices = n + 10;
-  f.ctx.countVertexBudget();
   EXPECT_EQ(f.ctx.verticesLeft(), 10u);
   std::vector<int> interior;
   for (std::size_t v = 0; v < n; ++v)
@@ -579,7 +578,6 @@ TEST(AdaptContext, VertexCapCountsLiveVerticesOnly)
   const std::size_t removed = removeVertices(f.ctx, interior, 0.0, 1e300);
   ASSERT_GT(removed, 0u);
   EXPECT_EQ(f.mesh.points.size(), n) << "ids are not reused";
-  f.ctx.countVertexBudget();
   EXPECT_EQ(f.ctx.verticesLeft(), 10u + removed);
   EXPECT_FALSE(f.ctx.atVertexCap());
   f.expectValid();
