@@ -64,7 +64,10 @@
           principal frame is straight it gives about 60% aligned edges at 94-97% in band; where
           the frame turns (curved layers, Hessian metrics) 86-88% in band and 12-28% aligned,
           against 93-97% and 5-15% with Standard. Choose Standard when edge lengths matter more
-          than orientation. Default Orthogonal.
+          than orientation. Orthogonal falls back to the standard front (and says so in the
+          summary's targets not met) where its lattice cannot grow (a domain thinner than about
+          two steps) or cannot connect (over 5% of its edges longer than 10, as in a 10^4:1
+          graded layer). Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InputPoints" label="Input Points" command="SetInputPoints"

@@ -70,6 +70,8 @@ struct AdaptStats
   /// The stage in which an operator first stopped at the live-vertex cap
   /// (AdaptOptions::vertexCapFactor); empty if none did.
   std::string vertexCapStage;
+  /// Set when the orthogonal lattice did not connect and the standard front placed instead.
+  std::string placementFallback;
   /// Set when a metric size exceeds the domain many times over (MeshAdapter.h).
   std::string metricLargerThanDomain;
 

@@ -173,6 +173,10 @@ void summarise(AdaptContext& ctx)
   {
     st.targetsNotMet.push_back(st.surfaceBudgetMessage);
   }
+  if (!st.placementFallback.empty())
+  {
+    st.targetsNotMet.push_back(st.placementFallback);
+  }
   std::ostringstream o;
   o.precision(4);
   if (!st.vertexCapStage.empty())

@@ -4,6 +4,8 @@
 #include "adapt/InputConformity.h"
 #include "adapt/LatticePlacement.h"
 
+#include <sstream>
+
 namespace metricalign
 {
 
@@ -16,6 +18,29 @@ bool latticeCouldNotGrow(const AdaptContext& ctx, std::size_t inserted)
 {
   return static_cast<double>(inserted) * 20.0 < ctx.stats.predictedTets;
 }
+
+/// Fraction of the edges (between non-transient vertices) longer than 10 in the metric. After
+/// a lattice that connected, at most 0.85% are (polar-1, twisted and solution-derived metrics,
+/// thin slabs, a 10^3 jump); a 10^4:1 layer graded over 60 lattice steps left 21%, which the
+/// optimisation split into 770k tets for 80k predicted (280 s).
+double farConnectionShare(AdaptContext& ctx)
+{
+  std::vector<std::array<int, 2>> edges;
+  ctx.mesh.edges(edges);
+  std::size_t counted = 0, far = 0;
+  for (const auto& e : edges)
+  {
+    if (ctx.transient(e[0]) || ctx.transient(e[1]))
+    {
+      continue;
+    }
+    ++counted;
+    far += ctx.edgeLength(e[0], e[1]) > 10.0 ? 1 : 0;
+  }
+  return counted ? static_cast<double>(far) / static_cast<double>(counted) : 0.0;
+}
+constexpr double kMaxFarConnectionShare = 0.05;
+
 } // namespace
 
 std::size_t placeVolumePoints(AdaptContext& ctx)
@@ -32,14 +57,39 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
       ctx.stats.placementUsed = "aligned";
       break;
     case PointPlacement::Orthogonal:
+    {
+      // The lattice may have to be undone (below): the mesh it starts from is kept.
+      const MutableTetMesh meshBefore = ctx.mesh;
+      const BoundaryModel boundaryBefore = ctx.boundary;
+      const std::vector<double> weightBefore = ctx.weight;
       n = placeLattice(ctx);
       ctx.stats.placementUsed = "orthogonal";
       if (latticeCouldNotGrow(ctx, n))
       {
         n += placeFromFrontFaces(ctx, false);
         ctx.stats.placementUsed = "standard";
+        break;
+      }
+      const double far = farConnectionShare(ctx);
+      if (far > kMaxFarConnectionShare)
+      {
+        // Undone rather than cleared: its points do not all collapse away, and what is left
+        // of them (with the wall traces it moved the surface to) cost the front 20% of the
+        // band and all of the minimum quality.
+        ctx.mesh = meshBefore;
+        ctx.boundary = boundaryBefore;
+        ctx.weight = weightBefore;
+        n = placeFromFrontFaces(ctx, false);
+        ctx.stats.placementUsed = "standard";
+        std::ostringstream o;
+        o.precision(3);
+        o << "orthogonal placement: the lattice left " << 100.0 * far
+          << "% of its edges longer than 10 (the metric changes too fast across a lattice step "
+             "for a right-angle connection); the standard front placed the volume instead";
+        ctx.stats.placementFallback = o.str();
       }
       break;
+    }
   }
   ctx.stats.inserted += n;
   return n;

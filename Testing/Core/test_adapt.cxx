@@ -3,6 +3,8 @@
 
 #include "adapt/MeshAdapter.h"
 #include "adapt/PointPlacement.h"
+#include "mesh/BackgroundMesh.h"
+#include "mesh/CellTetrahedralizer.h"
 #include "metric/AnalyticMetric.h"
 #include "quality/MeshQuality.h"
 
@@ -554,6 +556,73 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
   const AdaptResult free =
     run(box, AnalyticMetric(AnalyticMetricKind::Uniform, 0.1, 0.1), PointPlacement::Standard);
   EXPECT_TRUE(free.stats.vertexCapStage.empty()) << free.stats.vertexCapStage;
+}
+
+TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
+{
+  // A 10^4:1 layer (cube-linear, h0 = 1e-5, h = 0.3) on a grid graded to it, the metric
+  // interpolated from the grid's points as the filter does. The lattice's right-angle
+  // connection fails there (13% of its edges longer than 10); kept, it split the volume to
+  // the vertex cap (6k live vertices for 711 predicted) and ended at 88% in band.
+  const double h0 = 1e-5, h = 0.3;
+  auto hz = [&](double z) { return h0 + 2.0 * (h - h0) * std::abs(z - 0.5); };
+  std::vector<double> upper{ 0.5 };
+  while (upper.back() < 1.0)
+  {
+    upper.push_back(upper.back() + 2.0 * hz(upper.back()));
+  }
+  std::vector<double> z;
+  for (double u : upper)
+  {
+    const double s = 0.5 + (u - 0.5) * 0.5 / (upper.back() - 0.5);
+    z.push_back(s);
+    z.push_back(1.0 - s);
+  }
+  std::sort(z.begin(), z.end());
+  z.erase(std::unique(z.begin(), z.end()), z.end());
+  // Hexahedra split by the filter's own rule (the lattice's outcome depends on the split).
+  const int n = 3, nz = static_cast<int>(z.size()) - 1;
+  auto id = [&](int i, int j, int k) { return (i * (n + 1) + j) * (nz + 1) + k; };
+  std::vector<Vec3> points;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j)
+      for (int k = 0; k <= nz; ++k)
+        points.push_back(Vec3(i / double(n), j / double(n), z[static_cast<std::size_t>(k)]));
+  std::vector<std::int64_t> offsets{ 0 }, connectivity;
+  std::vector<unsigned char> types;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < nz; ++k)
+      {
+        for (int v : { id(i, j, k), id(i + 1, j, k), id(i + 1, j + 1, k), id(i, j + 1, k),
+               id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1) })
+          connectivity.push_back(v);
+        offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+        types.push_back(kVtkHexahedron);
+      }
+  const TetrahedralizeResult split = tetrahedralizeCells(
+    points, CellArrays{ offsets.data(), connectivity.data(), types.data(), types.size() });
+  ASSERT_TRUE(split.ok) << split.message;
+  const testmesh::Mesh grid{ split.mesh.points, split.mesh.tets };
+  const AnalyticMetric analytic(AnalyticMetricKind::CubeLinear, h0, h);
+  std::vector<Metric> metrics;
+  for (const Vec3& p : grid.points)
+  {
+    metrics.push_back(analytic.at(p));
+  }
+  const BackgroundMesh background(TetMesh{ grid.points, grid.tets }, metrics);
+  const AdaptResult orthogonal = run(grid, background, PointPlacement::Orthogonal);
+  expectValid(orthogonal, 1.0);
+  EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
+  EXPECT_NE(orthogonal.stats.placementFallback.find("longer than 10"), std::string::npos);
+  EXPECT_TRUE(orthogonal.stats.vertexCapStage.empty()) << orthogonal.stats.vertexCapStage;
+  EXPECT_GT(orthogonal.stats.edgesInBand, 0.95);
+  EXPECT_GT(orthogonal.stats.minQuality, 0.3);
+  // A lattice that connects keeps its placement.
+  const AdaptResult straight = run(testmesh::box(4, 4, 4),
+    AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.01, 0.1), PointPlacement::Orthogonal);
+  EXPECT_EQ(straight.stats.placementUsed, "orthogonal");
+  EXPECT_TRUE(straight.stats.placementFallback.empty());
 }
 
 TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
