@@ -154,7 +154,7 @@ protected:
   bool KeepInputBoundary = false;
   bool RefillLattice = true;
   bool WallTraces = true;
-  int MaximumIterations = 10;
+  int MaximumIterations = 30;
   bool AllowLargeOutput = false;
   bool RepairMetric = false;
   bool ComputeQuality = false;

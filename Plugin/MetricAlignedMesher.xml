@@ -124,11 +124,13 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" label="Maximum Iterations"
-        command="SetMaximumIterations" number_of_elements="1" default_values="10">
+        command="SetMaximumIterations" number_of_elements="1" default_values="30">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>
           Cap on optimisation cycles; the run stops earlier once a cycle changes fewer than
-          0.2% of the tets (after the third cycle, or the first when the input points are kept).
+          0.2% of the tets (after the third cycle, or the first when the input points are kept),
+          or, from the tenth cycle on, once the changes fell by less than 15% over two cycles
+          (they churn in place).
           The cap applies to each optimisation stage (the orthogonal lattice's second fill has
           its own). On an orthogonal lattice, a short edge at the boundary that no collapse can
           remove is lengthened by moving its end along its patch or ridge, and after the last
@@ -136,7 +138,7 @@
           collapsed (new tets kept above quality 0.1). After the last stage,
           the vertices of tets below quality 0.4 move where the worst tet of their ball is better
           (a pattern search; edges stay within the placement's length target). When a target is not
-          met within it, a warning names the target and where. Range [1, 100]; default 10.
+          met within it, a warning names the target and where. Range [1, 100]; default 30.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="AllowLargeOutput" label="Allow Large Output"

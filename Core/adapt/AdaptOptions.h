@@ -32,7 +32,7 @@ struct AdaptOptions
   /// Freeze the input boundary surface (no boundary point added, moved or removed).
   bool keepInputBoundary = false;
   /// Optimisation cycles (split / collapse / swap / smooth) after placement [0, 100].
-  int maxIterations = 10;
+  int maxIterations = 30;
   /// Refuse when the predicted output (8.49 x integral of sqrt det M) exceeds this...
   double maxPredictedTets = 1e8;
   /// ...unless this is set.

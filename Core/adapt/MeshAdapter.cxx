@@ -75,6 +75,11 @@ constexpr double kSliverQuality = 0.05;
 /// total 67 -> 51 CPU-s; at 0.34M tets no gain.
 constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
+/// From this cycle on the optimisation also stops when its changes plateau. A 10^4:1 graded
+/// layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle 15:
+/// min Q 1e-6 -> 0.57, band 96.5 -> 99.6% against a stop at 10), while polar-1 churns about
+/// 3k changes per cycle for ever (its cycles 11-30 gained 1.4% in band for twice the time).
+constexpr int kPlateauFromCycle = 10;
 /// An orthogonal lattice grown from an input with fewer edges in band than this is grown a
 /// second time, into the first result emptied of its interior points. The first lattice grows
 /// against a surface only split to size (the input's own triangulation refined); the second
@@ -358,6 +363,14 @@ namespace
 {
 /// The optimisation cycles, until a cycle changes less than 0.2% of the tets or the
 /// iteration cap; progress from `from` to `to`.
+/// Changes fell by less than 15% over the last two cycles: the cycles churn in place.
+bool changesPlateaued(const std::vector<std::size_t>& changes)
+{
+  const std::size_t n = changes.size();
+  return n >= 3 &&
+    static_cast<double>(changes[n - 1]) >= 0.85 * static_cast<double>(changes[n - 3]);
+}
+
 void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -383,6 +396,10 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
     // changes, 0.5 s; the same band and quality after one).
     const int minCycles = keptInput ? 0 : 2;
     if (changes == 0 || (it >= minCycles && changes * 500 < mesh.liveTetCount()))
+    {
+      break;
+    }
+    if (it + 1 >= kPlateauFromCycle && changesPlateaued(stats.changesPerIteration))
     {
       break;
     }

@@ -51,7 +51,7 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   if (args.has("--feature-angle"))
     mesher->SetFeatureAngle(args.number("--feature-angle", 30.0));
   if (args.has("--max-iterations"))
-    mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 10)));
+    mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 30)));
   mesher->SetKeepInputBoundary(args.has("--keep-boundary"));
   mesher->SetRefillLattice(!args.has("--single-fill"));
   mesher->SetWallTraces(!args.has("--no-wall-traces"));

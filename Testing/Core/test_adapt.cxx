@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <set>
 
 using namespace metricalign;
@@ -558,12 +559,19 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
   EXPECT_TRUE(free.stats.vertexCapStage.empty()) << free.stats.vertexCapStage;
 }
 
-TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
+namespace
 {
-  // A 10^4:1 layer (cube-linear, h0 = 1e-5, h = 0.3) on a grid graded to it, the metric
-  // interpolated from the grid's points as the filter does. The lattice's right-angle
-  // connection fails there (13% of its edges longer than 10); kept, it split the volume to
-  // the vertex cap (6k live vertices for 711 predicted) and ended at 88% in band.
+/// A 10^4:1 layer (cube-linear, h0 = 1e-5, h = 0.3) on a 3 x 3 x 28 grid graded to it, its
+/// hexahedra split by the filter's own rule, and the metric interpolated from the grid's
+/// points as the filter does.
+struct GradedLayer
+{
+  testmesh::Mesh grid;
+  std::unique_ptr<BackgroundMesh> background;
+};
+
+GradedLayer gradedLayer()
+{
   const double h0 = 1e-5, h = 0.3;
   auto hz = [&](double z) { return h0 + 2.0 * (h - h0) * std::abs(z - 0.5); };
   std::vector<double> upper{ 0.5 };
@@ -602,15 +610,26 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
       }
   const TetrahedralizeResult split = tetrahedralizeCells(
     points, CellArrays{ offsets.data(), connectivity.data(), types.data(), types.size() });
-  ASSERT_TRUE(split.ok) << split.message;
-  const testmesh::Mesh grid{ split.mesh.points, split.mesh.tets };
+  EXPECT_TRUE(split.ok) << split.message;
+  testmesh::Mesh grid{ split.mesh.points, split.mesh.tets };
   const AnalyticMetric analytic(AnalyticMetricKind::CubeLinear, h0, h);
   std::vector<Metric> metrics;
   for (const Vec3& p : grid.points)
   {
     metrics.push_back(analytic.at(p));
   }
-  const BackgroundMesh background(TetMesh{ grid.points, grid.tets }, metrics);
+  return { grid, std::make_unique<BackgroundMesh>(TetMesh{ grid.points, grid.tets }, metrics) };
+}
+} // namespace
+
+TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
+{
+  // The lattice's right-angle connection fails on gradedLayer() (13% of its edges longer
+  // than 10); kept, it split the volume to the vertex cap (6k live vertices for 711
+  // predicted) and ended at 88% in band.
+  const GradedLayer layer = gradedLayer();
+  const testmesh::Mesh& grid = layer.grid;
+  const MetricField& background = *layer.background;
   const AdaptResult orthogonal = run(grid, background, PointPlacement::Orthogonal);
   expectValid(orthogonal, 1.0);
   EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
@@ -623,6 +642,26 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
     AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.01, 0.1), PointPlacement::Orthogonal);
   EXPECT_EQ(straight.stats.placementUsed, "orthogonal");
   EXPECT_TRUE(straight.stats.placementFallback.empty());
+}
+
+TEST(Adapt, OptimisationGoesPastTenCyclesWhileItStillConverges)
+{
+  // The graded layer's changes still fall steeply at cycle 10 (1.4k, 470, 180, ...).
+  const GradedLayer layer = gradedLayer();
+  AdaptInput in;
+  in.points = &layer.grid.points;
+  in.tets = &layer.grid.tets;
+  in.metric = layer.background.get();
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(in, o, np);
+  expectValid(r, 1.0);
+  EXPECT_GT(r.stats.iterations, 10) << "stopped at the old cap";
+  EXPECT_LT(r.stats.iterations, o.maxIterations) << "no convergence or plateau stop";
+  const AdaptResult capped = run(layer.grid, *layer.background, PointPlacement::Standard);
+  EXPECT_EQ(capped.stats.iterations, 10);
+  EXPECT_GT(r.stats.edgesInBand, capped.stats.edgesInBand);
 }
 
 TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
