@@ -130,7 +130,7 @@
           Cap on optimisation cycles; the run stops earlier once a cycle changes fewer than
           0.2% of the tets (after the third cycle, or the first when the input points are kept),
           or, from the tenth cycle on, once the changes fell by less than 15% over two cycles
-          (they churn in place).
+          (they churn in place; an orthogonal lattice always stops at ten).
           The cap applies to each optimisation stage (the orthogonal lattice's second fill has
           its own). On an orthogonal lattice, a short edge at the boundary that no collapse can
           remove is lengthened by moving its end along its patch or ridge, and after the last

@@ -75,10 +75,10 @@ constexpr double kSliverQuality = 0.05;
 /// total 67 -> 51 CPU-s; at 0.34M tets no gain.
 constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
-/// From this cycle on the optimisation also stops when its changes plateau. A 10^4:1 graded
-/// layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle 15:
-/// min Q 1e-6 -> 0.57, band 96.5 -> 99.6% against a stop at 10), while polar-1 churns about
-/// 3k changes per cycle for ever (its cycles 11-30 gained 1.4% in band for twice the time).
+/// From this cycle on the optimisation also stops when its changes plateau (a lattice: always). A
+/// 10^4:1 graded layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle
+/// 15: min Q 1e-6 -> 0.57, band 96.5 -> 99.6% against a stop at 10), while polar-1 churns about 3k
+/// changes per cycle for ever (its cycles 11-30 gained 1.4% in band for twice the time).
 constexpr int kPlateauFromCycle = 10;
 /// An orthogonal lattice grown from an input with fewer edges in band than this is grown a
 /// second time, into the first result emptied of its interior points. The first lattice grows
@@ -377,6 +377,9 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
   AdaptStats& stats = ctx.stats;
   const AdaptOptions& options = ctx.options;
   const OptimizationBands bands = optimizationBandsFor(stats, options);
+  // A lattice keeps the ten cycles it was tuned with: polar-1's flood ran 16 + 15 cycles to its
+  // plateau and its fifth CLI pass lost 0.8% in band and half its minimum quality.
+  const bool lattice = meshIsLattice(stats, options);
   for (int it = 0; it < options.maxIterations; ++it)
   {
     ctx.progress.progress(
@@ -399,7 +402,7 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
     {
       break;
     }
-    if (it + 1 >= kPlateauFromCycle && changesPlateaued(stats.changesPerIteration))
+    if (it + 1 >= kPlateauFromCycle && (lattice || changesPlateaued(stats.changesPerIteration)))
     {
       break;
     }
