@@ -21,8 +21,9 @@ bool latticeCouldNotGrow(const AdaptContext& ctx, std::size_t inserted)
 
 /// Fraction of the edges (between non-transient vertices) longer than 10 in the metric. After
 /// a lattice that connected, at most 0.85% are (polar-1, twisted and solution-derived metrics,
-/// thin slabs, a 10^3 jump); a 10^4:1 layer graded over 60 lattice steps left 21%, which the
-/// optimisation split into 770k tets for 80k predicted (280 s).
+/// an anisotropic slab, a 10^3 jump); a 10^4:1 layer graded over 60 lattice steps left 21%,
+/// which the optimisation split into 770k tets for 80k predicted (280 s), and a slab 1.3 units
+/// thick 18.6% (its fallback: 98.7% in band, min Q 0.50, in 65 s rather than 91 s).
 double farConnectionShare(AdaptContext& ctx)
 {
   std::vector<std::array<int, 2>> edges;
