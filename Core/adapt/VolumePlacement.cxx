@@ -63,6 +63,7 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
       const MutableTetMesh meshBefore = ctx.mesh;
       const BoundaryModel boundaryBefore = ctx.boundary;
       const std::vector<double> weightBefore = ctx.weight;
+      const std::size_t wallTracesBefore = ctx.stats.wallTraces;
       n = placeLattice(ctx);
       ctx.stats.placementUsed = "orthogonal";
       if (latticeCouldNotGrow(ctx, n))
@@ -80,6 +81,7 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
         ctx.mesh = meshBefore;
         ctx.boundary = boundaryBefore;
         ctx.weight = weightBefore;
+        ctx.stats.wallTraces = wallTracesBefore; // the surface points they moved are back
         n = placeFromFrontFaces(ctx, false);
         ctx.stats.placementUsed = "standard";
         std::ostringstream o;

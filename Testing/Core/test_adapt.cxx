@@ -635,6 +635,7 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
   EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
   EXPECT_NE(orthogonal.stats.placementFallback.find("longer than 10"), std::string::npos);
   EXPECT_TRUE(orthogonal.stats.vertexCapStage.empty()) << orthogonal.stats.vertexCapStage;
+  EXPECT_EQ(orthogonal.stats.wallTraces, 0u) << "the lattice's wall traces were undone";
   EXPECT_GT(orthogonal.stats.edgesInBand, 0.95);
   EXPECT_GT(orthogonal.stats.minQuality, 0.3);
   // A lattice that connects keeps its placement.
