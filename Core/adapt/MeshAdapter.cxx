@@ -75,6 +75,8 @@ constexpr double kSliverQuality = 0.05;
 /// total 67 -> 51 CPU-s; at 0.34M tets no gain.
 constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
+/// Tets per vertex of a unit mesh: the vertex cap is a multiple of predictedTets / this.
+constexpr double kTetsPerVertex = 5.0;
 /// From this cycle on the optimisation also stops when its changes plateau (a lattice: always). A
 /// 10^4:1 graded layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle
 /// 15: min Q 1e-6 -> 0.57, band 96.5 -> 99.6% against a stop at 10), while polar-1 churns about 3k
@@ -187,8 +189,8 @@ void summarise(AdaptContext& ctx)
   if (!st.vertexCapStage.empty())
   {
     o << "vertex cap: " << ctx.maxVertices << " live vertices (" << ctx.options.vertexCapFactor
-      << "x the " << std::llround(st.predictedTets / 5.0) << " predicted) were reached in the "
-      << st.vertexCapStage
+      << "x the " << std::llround(st.predictedTets / kTetsPerVertex)
+      << " predicted) were reached in the " << st.vertexCapStage
       << " stage, which refused further points there: the metric asks for more points than "
          "the operators could place and keep";
     st.targetsNotMet.push_back(o.str());
@@ -534,7 +536,7 @@ AdaptResult adaptMesh(
       return result;
     }
     const bool keepPoints = decideInputPoints(ctx);
-    const double predictedVertices = stats.predictedTets / 5.0;
+    const double predictedVertices = stats.predictedTets / kTetsPerVertex;
     ctx.maxVertices = pts.size() +
       static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
 
