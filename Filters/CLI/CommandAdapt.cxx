@@ -2,6 +2,7 @@
 
 #include "CliSupport.h"
 #include "MetricAlignArrayNames.h"
+#include "ProgressPrinter.h"
 #include "vtkMetricAlignedMesher.h"
 #include "vtkMetricMeshQuality.h"
 
@@ -11,6 +12,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -59,7 +61,13 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   mesher->SetRepairMetric(args.has("--repair"));
   mesher->SetComputeQuality(args.has("--quality"));
   const auto start = std::chrono::steady_clock::now();
+  std::unique_ptr<ProgressPrinter> printer;
+  if (args.has("--progress"))
+  {
+    printer = std::make_unique<ProgressPrinter>(mesher, "adapt");
+  }
   checkUpdate(mesher, log, "adapt");
+  printer.reset();
   const double adaptSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   auto* adapted = vtkUnstructuredGrid::SafeDownCast(mesher->GetOutputDataObject(0));

@@ -20,7 +20,7 @@ const Command kCommands[] = {
     "            [--input-points auto|replace|keep] [--json FILE] [--feature-angle DEG]\n"
     "            [--keep-boundary] [--single-fill] [--no-wall-traces]\n"
     "            [--max-iterations N]\n"
-    "            [--allow-large] [--quality] [--repair]",
+    "            [--allow-large] [--quality] [--repair] [--progress]",
     runAdaptCommand },
   { "analytic",
     "metricalign analytic IN --kind uniform|cube-linear|polar-1 [--h0 H0] [--h H] -o OUT.vtu",
