@@ -5,6 +5,7 @@
 #include "adapt/MeshOptimization.h"
 #include "adapt/PointPlacement.h"
 #include "adapt/Predicates.h"
+#include "adapt/PrincipalCurveStep.h"
 
 #include <algorithm>
 #include <cmath>
@@ -194,23 +195,17 @@ double boundaryClearance(const MutableTetMesh& mesh, const Vec3& p, const Metric
 }
 
 /// One step of `spacing` metric units along the integral curve of the principal direction
-/// nearest node.e[axis] (midpoint rule, so rows follow curved layers to second order); the
-/// other directions are carried to the new point. False when the step leaves the domain.
+/// nearest node.e[axis] (PrincipalCurveStep.h); the other directions are carried to the new
+/// point. False when the step leaves the domain.
 bool curveStep(AdaptContext& ctx, const LatticeNode& from, int start, int axis, double sign,
   double spacing, LatticeNode& to)
 {
-  double h1 = 0.0;
-  const Vec3 d1 =
-    principalDirectionNear(ctx.metricAt(from.p), sign * from.e[axis], kWalkTieRatio, h1);
-  const Vec3 mid = from.p + 0.5 * spacing * h1 * d1;
-  double h2 = 0.0;
-  const Metric mm = ctx.metricAt(mid);
-  const Vec3 d2 = principalDirectionNear(mm, d1, kWalkTieRatio, h2);
-  if (!(h1 > 0.0) || !(h2 > 0.0))
+  Vec3 d2;
+  auto metricAt = [&ctx](const Vec3& p) { return ctx.metricAt(p); };
+  if (!principalCurveStep(metricAt, from.p, sign * from.e[axis], spacing, kWalkTieRatio, to.p, d2))
   {
     return false;
   }
-  to.p = from.p + spacing * h2 * d2;
   to.tet = locatePoint(ctx.mesh, to.p, start);
   if (to.tet < 0)
   {

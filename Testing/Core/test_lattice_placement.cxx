@@ -4,6 +4,7 @@
 
 #include "adapt/MeshAdapter.h"
 #include "adapt/PointPlacement.h"
+#include "adapt/PrincipalCurveStep.h"
 #include "metric/AnalyticMetric.h"
 #include "quality/MeshQuality.h"
 
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 using namespace metricalign;
 
@@ -139,6 +141,46 @@ TEST(LatticePlacement, ConstantAnisotropicMetricGivesRightAngleInteriorLattice)
   interiorFigures(r, f, ortho, aligned);
   EXPECT_LT(ortho, 2.0) << "aligned " << aligned;
   EXPECT_GT(aligned, 0.55) << "ortho " << ortho;
+}
+
+namespace
+{
+std::function<Metric(const Vec3&)> metricOf(const MetricField& f)
+{
+  return [&f](const Vec3& p) { return f.evaluate(p, nullptr); };
+}
+} // namespace
+
+TEST(LatticePlacement, CurveStepIsUnitAsAnEdgeWhereTheFrameTurns)
+{
+  // Polar-1's layer at r = 0.5 (radial size 0.001): a tangential step of 0.8 tangential sizes
+  // (0.08) turns the frame by 9 deg, and as an edge its chord would be about 6.4 units long.
+  const AnalyticMetric f(AnalyticMetricKind::Polar1, 0.001, 0.1);
+  const double angle = 0.7;
+  const Vec3 from(0.5 * std::cos(angle), 0.5 * std::sin(angle), 0.5);
+  const Vec3 tangent(-std::sin(angle), std::cos(angle), 0.0);
+  Vec3 end, endDirection;
+  ASSERT_TRUE(principalCurveStep(metricOf(f), from, tangent, 0.8, 1.05, end, endDirection));
+  const double length = edgeLength(f.evaluate(from, nullptr), f.evaluate(end, nullptr), end - from);
+  EXPECT_NEAR(length, 0.8, 0.8 * 0.05);
+  EXPECT_GT((end - from).dot(tangent), 0.0);
+  // Still on the layer (the midpoint rule follows the circle), within a third of its size.
+  EXPECT_NEAR(std::hypot(end[0], end[1]), 0.5, 0.0003);
+  EXPECT_LT((end - from).norm(), 0.04);
+  EXPECT_GT(std::abs(endDirection.dot(tangent)), 0.99);
+}
+
+TEST(LatticePlacement, CurveStepInAStraightFrameIsTheMidpointStep)
+{
+  // Cube-linear's frame does not turn along x: the step is 0.8 x-sizes (0.08), unshortened.
+  const AnalyticMetric f(AnalyticMetricKind::CubeLinear, 0.001, 0.1);
+  const Vec3 from(0.3, 0.3, 0.25);
+  Vec3 end, endDirection;
+  ASSERT_TRUE(
+    principalCurveStep(metricOf(f), from, Vec3(1.0, 0.0, 0.0), 0.8, 1.05, end, endDirection));
+  EXPECT_NEAR(end[0], 0.38, 1e-12);
+  EXPECT_NEAR(end[1], 0.3, 1e-12);
+  EXPECT_NEAR(end[2], 0.25, 1e-12);
 }
 
 TEST(LatticePlacement, CurvedFramesGrowTheFloodWithinItsBands)
