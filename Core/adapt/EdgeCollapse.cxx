@@ -112,9 +112,14 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
   return collapseEdge(ctx, a, b, minQuality, maxLength, ballA);
 }
 
-bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength, const std::vector<int>& ballA)
+bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength,
+  const std::vector<int>& ballA, int* blockingTet)
 {
   MutableTetMesh& mesh = ctx.mesh;
+  if (blockingTet)
+  {
+    *blockingTet = -1;
+  }
   if (!collapseAllowedByBoundary(ctx, a, b))
   {
     return false;
@@ -147,6 +152,10 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     nt.v[mesh.localIndex(t, a)] = b;
     if (ctx.qualityCubed(nt.v) <= minQuality3)
     {
+      if (blockingTet)
+      {
+        *blockingTet = t;
+      }
       return false;
     }
     added.push_back(nt);

@@ -17,9 +17,10 @@ namespace metricalign
 /// Collapses a onto b; true on success.
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength);
 /// Same with the ball of a already walked (MutableTetMesh::ball order): callers trying
-/// several b for one a walk it once (a refused collapse leaves the mesh untouched).
+/// several b for one a walk it once (a refused collapse leaves the mesh untouched). When
+/// given, `blockingTet` receives the tet of the ball that refused it by quality (else -1).
 bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double maxLength,
-  const std::vector<int>& ballA);
+  const std::vector<int>& ballA, int* blockingTet = nullptr);
 
 /// Collapses edge (a, b) onto its metric midpoint (b moves there, a disappears) when both
 /// ends are interior, or both on one surface patch with (a, b) a boundary edge of it (the

@@ -15,7 +15,37 @@ namespace metricalign
 
 namespace
 {
+/// True when one of `blockers` (tets of v's ball) would fall to `minQuality` or below with v
+/// moved onto n: collapseEdge's own first test, on a few tets instead of the whole ball.
+bool blockedByKnownTet(
+  AdaptContext& ctx, int v, int n, double minQuality, const std::vector<int>& blockers)
+{
+  const double minQuality3 = minQuality * minQuality * minQuality;
+  for (int t : blockers)
+  {
+    std::array<int, 4> moved = ctx.mesh.tets[t];
+    if (ctx.mesh.localIndex(t, n) >= 0)
+    {
+      continue; // a shell tet: it vanishes with the collapse
+    }
+    moved[ctx.mesh.localIndex(t, v)] = n;
+    if (ctx.qualityCubed(moved) <= minQuality3)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Most tets that blocked a removal's earlier tries, checked first on the next ones.
+constexpr std::size_t kKnownBlockers = 8;
+
 /// Collapses v onto its nearest neighbour (metric length) that allows it; true on success.
+/// The tries are the same and in the same order whatever their cost; a tet that blocked one
+/// try is tested first on the next. The coarse input's points next to a wall refined 10^4:1
+/// have fans of 10^4-10^5 tets, and a full scan of the ball per neighbour made the cleanup
+/// quadratic (over 20 minutes on a 10^3 box); the tries of one point mostly fail on the same
+/// few tets.
 bool collapseOntoNearest(AdaptContext& ctx, int v, double minQuality, double maxLength)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -28,12 +58,26 @@ bool collapseOntoNearest(AdaptContext& ctx, int v, double minQuality, double max
     order.push_back({ ctx.edgeLength(v, n), n });
   }
   std::sort(order.begin(), order.end());
+  std::vector<int> blockers;
   for (const auto& [l, n] : order)
   {
     (void)l;
-    if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV))
+    if (blockedByKnownTet(ctx, v, n, minQuality, blockers))
+    {
+      continue;
+    }
+    int blocker = -1;
+    if (collapseEdge(ctx, v, n, minQuality, maxLength, ballV, &blocker))
     {
       return true;
+    }
+    if (blocker >= 0)
+    {
+      if (blockers.size() == kKnownBlockers)
+      {
+        blockers.erase(blockers.begin());
+      }
+      blockers.push_back(blocker);
     }
   }
   return false;
