@@ -62,7 +62,7 @@
           surface (summary "lattice_refilled"; the second fill is more regular, for up to
           twice the time). Orthogonal trades edges in band for orientation: where the
           principal frame is straight it gives about 60% aligned edges at 94-97% in band; where
-          the frame turns (curved layers, Hessian metrics) 86-88% in band and 12-28% aligned,
+          the frame turns (curved layers, Hessian metrics) 86-90% in band and 12-30% aligned,
           against 93-97% and 5-15% with Standard. Choose Standard when edge lengths matter more
           than orientation. Orthogonal falls back to the standard front (and says so in the
           summary's targets not met) where its lattice cannot grow (a domain thinner than about
