@@ -42,10 +42,10 @@ constexpr std::size_t kKnownBlockers = 8;
 
 /// Collapses v onto its nearest neighbour (metric length) that allows it; true on success.
 /// The tries are the same and in the same order whatever their cost; a tet that blocked one
-/// try is tested first on the next. The coarse input's points next to a wall refined 10^4:1
-/// have fans of 10^4-10^5 tets, and a full scan of the ball per neighbour made the cleanup
-/// quadratic (over 20 minutes on a 10^3 box); the tries of one point mostly fail on the same
-/// few tets.
+/// try is tested first on the next. A 10^4:1 layer over a 10^3 box (the robustness sweep's
+/// c09_aniso1e4_cl) leaves coarse input points with huge balls after the surface is refined,
+/// and a full scan of the ball per neighbour kept its cleanup busy for over 5 minutes (killed;
+/// 28 s now): the tries of one point mostly fail on the same few tets.
 bool collapseOntoNearest(AdaptContext& ctx, int v, double minQuality, double maxLength)
 {
   MutableTetMesh& mesh = ctx.mesh;
