@@ -373,6 +373,27 @@ bool changesPlateaued(const std::vector<std::size_t>& changes)
     static_cast<double>(changes[n - 1]) >= 0.85 * static_cast<double>(changes[n - 3]);
 }
 
+/// Share of the optimisation done before cycle `it`: the larger of the cycles used against the
+/// cap, and how far the changes have fallen from the first cycle's towards the convergence
+/// threshold (logarithmically: they fall geometrically). Against the cap alone the bar stopped
+/// at 44% of the stage when a 10M-tet run converged after 9 of 30 cycles, 230 s without a word.
+double optimisationShareDone(
+  const std::vector<std::size_t>& changes, std::size_t converged, int it, int cycleCap)
+{
+  double share = static_cast<double>(it) / std::max(1, cycleCap);
+  if (!changes.empty())
+  {
+    const double first = static_cast<double>(std::max<std::size_t>(1, changes.front()));
+    const double now = static_cast<double>(std::max<std::size_t>(1, changes.back()));
+    const double target = static_cast<double>(std::max<std::size_t>(1, converged));
+    if (first > target)
+    {
+      share = std::max(share, std::log(first / now) / std::log(first / target));
+    }
+  }
+  return std::clamp(share, 0.0, 1.0);
+}
+
 void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -382,10 +403,16 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
   // A lattice keeps the ten cycles it was tuned with: polar-1's flood ran 16 + 15 cycles to its
   // plateau and its fifth CLI pass lost 0.8% in band and half its minimum quality.
   const bool lattice = meshIsLattice(stats, options);
+  const int cycleCap =
+    lattice ? std::min(options.maxIterations, kPlateauFromCycle) : options.maxIterations;
+  const std::size_t firstCycle = stats.changesPerIteration.size(); // a refill's cycles follow
+  double done = 0.0;
   for (int it = 0; it < options.maxIterations; ++it)
   {
-    ctx.progress.progress(
-      from + (to - from) * it / std::max(1, options.maxIterations), "optimisation");
+    const std::vector<std::size_t> ours(
+      stats.changesPerIteration.begin() + firstCycle, stats.changesPerIteration.end());
+    done = std::max(done, optimisationShareDone(ours, mesh.liveTetCount() / 500, it, cycleCap));
+    ctx.progress.progress(from + (to - from) * done, "optimisation");
     ++stats.iterations;
     const auto c0 = Clock::now();
     std::size_t changes = optimizationCycle(ctx, bands);

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <string>
 
 using namespace metricalign;
 
@@ -444,6 +445,57 @@ public:
   int left;
 };
 } // namespace
+
+namespace
+{
+/// Records every progress report.
+class ProgressRecord final : public ProgressObserver
+{
+public:
+  void progress(double fraction, const char* stage) override
+  {
+    reports.push_back({ fraction, stage });
+  }
+  std::vector<std::pair<double, std::string>> reports;
+};
+} // namespace
+
+TEST(Adapt, OptimisationProgressFollowsConvergenceNotTheCycleCap)
+{
+  // The run converges long before the 30-cycle cap: its optimisation reports must still reach
+  // the end of their share, with no jump to the next stage (against the cap alone, 3 cycles
+  // of 30 left the bar at a tenth of the stage).
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  AdaptInput in;
+  in.points = &box.points;
+  in.tets = &box.tets;
+  in.metric = &metric;
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  ProgressRecord record;
+  const AdaptResult r = adaptMesh(in, o, record);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_LT(r.stats.iterations, o.maxIterations / 2);
+  std::size_t last = record.reports.size();
+  for (std::size_t k = 0; k < record.reports.size(); ++k)
+  {
+    if (record.reports[k].second == "optimisation")
+    {
+      last = k;
+    }
+  }
+  ASSERT_LT(last + 1, record.reports.size()) << "no optimisation report, or nothing after it";
+  double previous = 0.0;
+  for (const auto& [fraction, stage] : record.reports)
+  {
+    EXPECT_GE(fraction, previous) << stage;
+    previous = fraction;
+  }
+  EXPECT_LT(record.reports[last + 1].first - record.reports[last].first, 0.05)
+    << "optimisation ended at " << record.reports[last].first << ", then "
+    << record.reports[last + 1].second << " at " << record.reports[last + 1].first;
+}
 
 TEST(Adapt, AbortIsHonoured)
 {
