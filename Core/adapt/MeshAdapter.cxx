@@ -409,9 +409,10 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
   double done = 0.0;
   for (int it = 0; it < options.maxIterations; ++it)
   {
-    const std::vector<std::size_t> ours(
+    const std::vector<std::size_t> stageChanges(
       stats.changesPerIteration.begin() + firstCycle, stats.changesPerIteration.end());
-    done = std::max(done, optimisationShareDone(ours, mesh.liveTetCount() / 500, it, cycleCap));
+    done =
+      std::max(done, optimisationShareDone(stageChanges, mesh.liveTetCount() / 500, it, cycleCap));
     ctx.progress.progress(from + (to - from) * done, "optimisation");
     ++stats.iterations;
     const auto c0 = Clock::now();
