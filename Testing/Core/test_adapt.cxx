@@ -20,14 +20,22 @@ using namespace metricalign;
 
 namespace
 {
-AdaptResult run(const testmesh::Mesh& m, const MetricField& f, PointPlacement placement,
-  const std::vector<int>* regions = nullptr, int iterations = 10)
+/// The adapter's input for mesh m (optionally with tet regions) in metric f.
+AdaptInput inputOf(
+  const testmesh::Mesh& m, const MetricField& f, const std::vector<int>* regions = nullptr)
 {
   AdaptInput in;
   in.points = &m.points;
   in.tets = &m.tets;
   in.tetRegion = regions;
   in.metric = &f;
+  return in;
+}
+
+AdaptResult run(const testmesh::Mesh& m, const MetricField& f, PointPlacement placement,
+  const std::vector<int>* regions = nullptr, int iterations = 10)
+{
+  const AdaptInput in = inputOf(m, f, regions);
   AdaptOptions o;
   o.placement = placement;
   o.maxIterations = iterations;
@@ -467,10 +475,7 @@ TEST(Adapt, OptimisationProgressFollowsConvergenceNotTheCycleCap)
   // of 30 left the bar at a tenth of the stage).
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &metric;
+  const AdaptInput in = inputOf(box, metric);
   AdaptOptions o;
   o.placement = PointPlacement::Standard;
   ProgressRecord record;
@@ -503,10 +508,7 @@ TEST(Adapt, AbortIsHonoured)
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.05, 0.05);
   for (int n : { 0, 3, 50 })
   {
-    AdaptInput in;
-    in.points = &box.points;
-    in.tets = &box.tets;
-    in.metric = &metric;
+    const AdaptInput in = inputOf(box, metric);
     AbortAfter observer(n);
     const AdaptResult r = adaptMesh(in, AdaptOptions(), observer);
     EXPECT_FALSE(r.ok);
@@ -518,10 +520,7 @@ TEST(Adapt, RefusesHugePredictedOutput)
 {
   const testmesh::Mesh box = testmesh::box(2, 2, 2);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 1e-3, 1e-3); // ~8.5e9 tets
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &metric;
+  const AdaptInput in = inputOf(box, metric);
   NullProgress np;
   const AdaptResult r = adaptMesh(in, AdaptOptions(), np);
   EXPECT_FALSE(r.ok);
@@ -588,10 +587,7 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
 {
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.05, 0.05); // ~13.6k vertices
-  AdaptInput in;
-  in.points = &box.points;
-  in.tets = &box.tets;
-  in.metric = &metric;
+  const AdaptInput in = inputOf(box, metric);
   AdaptOptions o;
   o.placement = PointPlacement::Standard;
   o.vertexCapFactor = 0.2;
@@ -701,10 +697,7 @@ TEST(Adapt, OptimisationGoesPastTenCyclesWhileItStillConverges)
 {
   // The graded layer's changes still fall steeply at cycle 10 (1.4k, 470, 180, ...).
   const GradedLayer layer = gradedLayer();
-  AdaptInput in;
-  in.points = &layer.grid.points;
-  in.tets = &layer.grid.tets;
-  in.metric = layer.background.get();
+  const AdaptInput in = inputOf(layer.grid, *layer.background);
   AdaptOptions o;
   o.placement = PointPlacement::Standard;
   NullProgress np;
@@ -721,10 +714,7 @@ TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
 {
   const testmesh::Mesh cube = testmesh::box(3, 3, 3);
   const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
-  AdaptInput in;
-  in.points = &cube.points;
-  in.tets = &cube.tets;
-  in.metric = &metric;
+  const AdaptInput in = inputOf(cube, metric);
   AdaptOptions o;
   o.keepInputBoundary = true;
   o.placement = PointPlacement::Standard;
