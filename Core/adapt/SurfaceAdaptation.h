@@ -4,7 +4,10 @@
 /// Boundary edges longer than sqrt 2 (metric) are split at their metric midpoint, the point
 /// projected onto the input patch or ridge (longest first, repeated until none is left); then
 /// boundary edges shorter than 1/sqrt 2 are collapsed along the surface (never through a
-/// corner, ridge points only along their ridge). Every step keeps all tets certainly positive.
+/// corner, ridge points only along their ridge), each making no tet worse than mean ratio 1e-3
+/// or than the worst tet it replaces, whichever is lower (the tets behind a refined surface
+/// are the coarse input's, often needles in the metric). Every step keeps all tets certainly
+/// positive.
 /// Nothing happens with keepInputBoundary.
 /// The splits stop after AdaptOptions::surfaceVertexCapFactor times the surface's predicted
 /// points (at least 1000; its metric area over that of a unit equilateral triangle, halved):

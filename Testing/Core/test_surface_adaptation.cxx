@@ -6,6 +6,7 @@
 #include "adapt/AdaptContext.h"
 #include "adapt/BoundaryModel.h"
 #include "adapt/SurfaceAdaptation.h"
+#include "mesh/BackgroundMesh.h"
 #include "metric/AnalyticMetric.h"
 
 #include <gtest/gtest.h>
@@ -95,4 +96,45 @@ TEST(SurfaceAdaptation, SplitsStopAtTheBudgetWhereTheMetricIsFinerAcrossThanTheS
   const testmesh::Validity validity = testmesh::checkValidity(points, tets);
   EXPECT_EQ(validity.nonPositive, 0u);
   EXPECT_EQ(validity.nonManifold, 0u);
+}
+
+TEST(SurfaceAdaptation, ALayerMeetingAWallLeavesFewShortBoundaryEdges)
+{
+  // Cube-linear (h0 = 0.001) interpolated from a 10^3 box's vertices, as the CLI's first pass
+  // sees it: the layer z = 0.5 crosses the four side faces. The splits refine the coarse
+  // triangles isotropically there; the collapses must then be able to remove the points left
+  // a fraction of a unit apart along the layer, through the needle tets behind the surface
+  // (with a floor of 1e-3 on those tets, 20% of the boundary edges stayed below 0.5).
+  const testmesh::Mesh box = testmesh::box(10, 10, 10);
+  const AnalyticMetric analytic(AnalyticMetricKind::CubeLinear, 0.001, 0.1);
+  std::vector<Metric> vertexMetrics;
+  for (const Vec3& p : box.points)
+  {
+    vertexMetrics.push_back(analytic.at(p));
+  }
+  const BackgroundMesh background(TetMesh{ box.points, box.tets }, vertexMetrics);
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, background, options, stats, progress };
+  ASSERT_TRUE(mesh.build(box.points, box.tets, nullptr));
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  {
+    mesh.setMetric(static_cast<int>(v), vertexMetrics[v]);
+  }
+  boundary.build(mesh, 30.0, nullptr, nullptr);
+  ctx.maxVertices = 10000000;
+  adaptSurface(ctx);
+  std::vector<std::array<int, 2>> edges;
+  boundaryEdges(mesh, edges);
+  std::size_t shortEdges = 0;
+  for (const auto& e : edges)
+  {
+    shortEdges += ctx.edgeLength(e[0], e[1]) < 0.5 ? 1 : 0;
+  }
+  ASSERT_GT(edges.size(), 5000u);
+  EXPECT_LT(static_cast<double>(shortEdges), 0.06 * static_cast<double>(edges.size()))
+    << shortEdges << " of " << edges.size() << " boundary edges below 0.5";
 }
