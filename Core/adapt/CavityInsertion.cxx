@@ -72,6 +72,25 @@ bool inMetricSphere(const AdaptContext& ctx, int t, const Vec3& p, double wp, co
   const Vec3 d = (p - x0) - c;
   return d.dot(M * d) - wp < c.dot(M * c) - w0;
 }
+
+/// The metric tet t's circumsphere is measured in: the new point's, averaged half and half
+/// with the tet's own (the mean of its vertices'), as in the anisotropic Delaunay kernel of
+/// George and Borouchaki. With M(p) alone, where the metric changes across a cavity (a curved
+/// 100:1 layer, or a layer interpolated from a coarse input), tets were kept or taken by a
+/// metric that is not theirs, and the swaps had to redo the connection: polar-1 h0=0.001,
+/// first pass through the CLI, 115k swaps and 42k changes in the first cycle (98k and 35k).
+/// Lattice nodes keep M(p): their power cavities are sized by the lattice step, and with the
+/// average the orthogonal meshes of 24 curved cases lost minimum quality (mean 0.313 -> 0.283;
+/// an annulus in polar-1 0.400 -> 0.199) for +0.5% in band.
+Mat3 cavityTestMetric(const MutableTetMesh& mesh, int t, const Mat3& pointMetric)
+{
+  Mat3 tetMetric = Mat3::Zero();
+  for (int v : mesh.tets[t])
+  {
+    tetMetric += 0.25 * mesh.metrics[v].matrix();
+  }
+  return 0.5 * (pointMetric + tetMetric);
+}
 } // namespace
 
 /// Shrink rounds that remove one offending tet each; later rounds remove all of them at once.
@@ -135,7 +154,7 @@ InsertStatus insertPoint(AdaptContext& ctx, const Vec3& p, int start, double min
         continue;
       }
       mesh.tetStamp[n] = s;
-      if (inMetricSphere(ctx, n, p, weight, M))
+      if (inMetricSphere(ctx, n, p, weight, ctx.latticeCavities ? M : cavityTestMetric(mesh, n, M)))
       {
         cavity.push_back(n);
       }

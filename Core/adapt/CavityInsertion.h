@@ -2,9 +2,10 @@
 /// \brief Point location by a visibility walk, and metric Delaunay (Bowyer-Watson) insertion
 /// of an interior point.
 ///
-/// Cavity: the tets whose circumsphere in the metric M(p) of the new point contains p,
-/// grown from the containing tet across untagged faces only (the cavity never crosses the
-/// boundary or a region interface). Circumcentre c of tet (x0..x3) in metric M solves
+/// Cavity: the tets whose circumsphere contains p, grown from the containing tet across
+/// untagged faces only (the cavity never crosses the boundary or a region interface). Each
+/// tet's sphere is measured in M = (M(p) + mean of its vertices' metrics) / 2, the new point's
+/// metric averaged with the tet's. Circumcentre c of tet (x0..x3) in metric M solves
 ///   2 (x_k - x0)^T M (c - x0) = (x_k - x0)^T M (x_k - x0),  k = 1..3,
 /// and p is inside when (p - c)^T M (p - c) < (x0 - c)^T M (x0 - c). The cavity is then shrunk
 /// until it is star-shaped from p (every new tet certainly positive) and keeps every vertex.

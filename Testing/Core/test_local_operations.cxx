@@ -377,6 +377,66 @@ TEST(CavityInsertion, InsertionAmongFlatTetsKeepsTheMeshValidWithBothShrinkRules
   }
 }
 
+namespace
+{
+/// True when p lies strictly inside the circumsphere of (x0..x3) in metric M.
+bool insideMetricCircumsphere(const std::array<Vec3, 4>& x, const Mat3& M, const Vec3& p)
+{
+  Mat3 A;
+  Vec3 rhs;
+  for (int k = 1; k < 4; ++k)
+  {
+    const Vec3 u = x[k] - x[0];
+    A.row(k - 1) = 2.0 * (M * u).transpose();
+    rhs[k - 1] = u.dot(M * u);
+  }
+  const Vec3 c = A.inverse() * rhs; // centre - x0
+  const Vec3 d = p - x[0] - c;
+  return d.dot(M * d) < c.dot(M * c) * (1.0 - 1e-9);
+}
+} // namespace
+
+TEST(CavityInsertion, TheCavityIsDelaunayInTheMeanOfThePointsMetricAndTheTets)
+{
+  // The point's own metric is isotropic (the analytic field), the vertices carry one ten times
+  // finer along z: in M(p) alone the tets are flat, in the vertices' metric they are long.
+  // A tet is in the cavity when p is inside its circumsphere in 0.5 M(p) + 0.5 (mean of its
+  // vertices' metrics), so every tet left just outside the cavity must have p outside that
+  // sphere. With M(p) alone, one of them (or more) has p inside it.
+  BoxFixture f;
+  const Metric fine(16.0, 16.0, 1600.0, 0.0, 0.0, 0.0);
+  for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+  {
+    f.mesh.setMetric(static_cast<int>(v), fine);
+  }
+  const Vec3 p(0.51, 0.47, 0.53);
+  int pv = -1;
+  std::vector<int> ball;
+  ASSERT_EQ(insertPoint(f.ctx, p, f.mesh.vertexTet[0], 0.0, &pv, &ball), InsertStatus::Inserted);
+  const Mat3 Mp = f.ctx.metricAt(p).matrix();
+  std::size_t outside = 0;
+  for (int t : ball)
+  {
+    const int lp = f.mesh.localIndex(t, pv);
+    const int n = f.mesh.neighbours[t][lp];
+    if (n < 0 || f.mesh.faceTag[t][lp] >= 0)
+    {
+      continue;
+    }
+    ++outside;
+    std::array<Vec3, 4> x;
+    Mat3 mean = Mat3::Zero();
+    for (int k = 0; k < 4; ++k)
+    {
+      x[k] = f.mesh.points[f.mesh.tets[n][k]];
+      mean += 0.25 * f.mesh.metrics[f.mesh.tets[n][k]].matrix();
+    }
+    EXPECT_FALSE(insideMetricCircumsphere(x, 0.5 * Mp + 0.5 * mean, p)) << "tet " << n;
+  }
+  EXPECT_GT(outside, 10u);
+  f.expectValid();
+}
+
 TEST(SpatialOrder, RenumberingKeepsTheMeshItsBoundaryAndItsQuality)
 {
   BoxFixture f;
