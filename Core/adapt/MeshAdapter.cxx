@@ -416,7 +416,14 @@ void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
     ctx.progress.progress(from + (to - from) * done, "optimisation");
     ++stats.iterations;
     const auto c0 = Clock::now();
-    std::size_t changes = optimizationCycle(ctx, bands);
+    // Within the cycle the bar moves by up to one cycle's share of the cap.
+    const double cycleStart = done;
+    auto stepDone = [&](double share)
+    {
+      done = std::min(1.0, std::max(done, cycleStart + share / std::max(1, cycleCap)));
+      ctx.progress.progress(from + (to - from) * done, "optimisation");
+    };
+    std::size_t changes = optimizationCycle(ctx, bands, stepDone);
     if (keptInput || it >= kSliverRemovalFromCycle)
     {
       changes += removeSliverVertices(ctx, kSliverQuality);

@@ -285,8 +285,16 @@ private:
 };
 } // namespace
 
-std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
+std::size_t optimizationCycle(
+  AdaptContext& ctx, const OptimizationBands& bands, const std::function<void(double)>& stepDone)
 {
+  auto step = [&](double share)
+  {
+    if (stepDone)
+    {
+      stepDone(share);
+    }
+  };
   Lap lap;
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t changes = 0;
@@ -324,6 +332,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     changes += splitEdge(ctx, e[0], e[1], 0.0, 0.5) >= 0 ? 1 : 0;
   }
   lap.to(ctx.stats.splitSeconds);
+  step(0.1);
   for (const auto& [l, e] : shortE)
   {
     ctx.poll();
@@ -350,6 +359,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     }
   }
   lap.to(ctx.stats.collapseSeconds);
+  step(0.2);
   // Boundary slivers the volume swaps cannot reach (BoundarySlivers.h), before the swaps so
   // that they re-connect around the new surface edges.
   changes += boundarySliverSweep(ctx, 0.1);
@@ -358,6 +368,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
     changes += reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
   }
   lap.to(ctx.stats.swapSeconds);
+  step(0.55);
   if (ctx.options.smooth)
   {
     for (int k = 0; k < bands.smoothSweeps; ++k)
@@ -365,6 +376,7 @@ std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands)
       smoothingSweep(ctx, bands.smoothBelow, { bands.smoothMeanAbove, bands.keepLengths });
     }
     lap.to(ctx.stats.smoothSeconds);
+    step(0.85);
     reconnectionSweep(ctx, bands.swapBelow, 1e-3, bands.keepLengths);
     lap.to(ctx.stats.swapSeconds);
   }

@@ -9,6 +9,8 @@
 /// `smoothBelow`. Returns the number of topological changes (0: converged).
 #pragma once
 
+#include <functional>
+
 #include <utility>
 #include <vector>
 
@@ -46,7 +48,11 @@ struct OptimizationBands
 
 /// One cycle. After the first, each operator only revisits candidates whose surroundings
 /// changed since its previous sweep (AdaptContext::sweeps, MutableTetMesh::vertexChange).
-std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands);
+/// `stepDone`, when set, is called after each operator with the share of the cycle done
+/// (by typical time: splits, collapses, swaps, smoothing), so that a progress bar moves within
+/// a long cycle (90 s each on a 10M-tet mesh).
+std::size_t optimizationCycle(AdaptContext& ctx, const OptimizationBands& bands,
+  const std::function<void(double)>& stepDone = {});
 
 /// Unique edges (a < b, sorted) with an end changed after clock value `since` (0: all edges).
 void touchedEdges(

@@ -502,6 +502,30 @@ TEST(Adapt, OptimisationProgressFollowsConvergenceNotTheCycleCap)
     << record.reports[last + 1].second << " at " << record.reports[last + 1].first;
 }
 
+TEST(Adapt, OptimisationProgressMovesWithinACycle)
+{
+  // One cycle of a 10M-tet mesh takes about 90 s: the bar must move within it, not only
+  // between cycles. With a single cycle, the stage must report several increasing fractions.
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  const AdaptInput in = inputOf(box, metric);
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  o.maxIterations = 1;
+  ProgressRecord record;
+  const AdaptResult r = adaptMesh(in, o, record);
+  ASSERT_TRUE(r.ok) << r.message;
+  std::vector<double> fractions;
+  for (const auto& [fraction, stage] : record.reports)
+  {
+    if (stage == "optimisation" && (fractions.empty() || fraction > fractions.back()))
+    {
+      fractions.push_back(fraction);
+    }
+  }
+  EXPECT_GE(fractions.size(), 4u);
+}
+
 TEST(Adapt, AbortIsHonoured)
 {
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
