@@ -466,6 +466,25 @@ public:
   }
   std::vector<std::pair<double, std::string>> reports;
 };
+
+/// A standard run on a 4^3 box in a uniform metric (h = 0.1), with its progress reports.
+struct RecordedRun
+{
+  AdaptResult result;
+  ProgressRecord record;
+};
+RecordedRun recordUniformBoxRun(int maxIterations)
+{
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  const AdaptInput in = inputOf(box, metric);
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  o.maxIterations = maxIterations;
+  RecordedRun run;
+  run.result = adaptMesh(in, o, run.record);
+  return run;
+}
 } // namespace
 
 TEST(Adapt, OptimisationProgressFollowsConvergenceNotTheCycleCap)
@@ -473,15 +492,12 @@ TEST(Adapt, OptimisationProgressFollowsConvergenceNotTheCycleCap)
   // The run converges long before the 30-cycle cap: its optimisation reports must still reach
   // the end of their share, with no jump to the next stage (against the cap alone, 3 cycles
   // of 30 left the bar at a tenth of the stage).
-  const testmesh::Mesh box = testmesh::box(4, 4, 4);
-  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
-  const AdaptInput in = inputOf(box, metric);
-  AdaptOptions o;
-  o.placement = PointPlacement::Standard;
-  ProgressRecord record;
-  const AdaptResult r = adaptMesh(in, o, record);
+  const int cap = AdaptOptions().maxIterations;
+  const RecordedRun run = recordUniformBoxRun(cap);
+  const AdaptResult& r = run.result;
+  const ProgressRecord& record = run.record;
   ASSERT_TRUE(r.ok) << r.message;
-  ASSERT_LT(r.stats.iterations, o.maxIterations / 2);
+  ASSERT_LT(r.stats.iterations, cap / 2);
   std::size_t last = record.reports.size();
   for (std::size_t k = 0; k < record.reports.size(); ++k)
   {
@@ -506,17 +522,10 @@ TEST(Adapt, OptimisationProgressMovesWithinACycle)
 {
   // One cycle of a 10M-tet mesh takes about 90 s: the bar must move within it, not only
   // between cycles. With a single cycle, the stage must report several increasing fractions.
-  const testmesh::Mesh box = testmesh::box(4, 4, 4);
-  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
-  const AdaptInput in = inputOf(box, metric);
-  AdaptOptions o;
-  o.placement = PointPlacement::Standard;
-  o.maxIterations = 1;
-  ProgressRecord record;
-  const AdaptResult r = adaptMesh(in, o, record);
-  ASSERT_TRUE(r.ok) << r.message;
+  const RecordedRun run = recordUniformBoxRun(1);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
   std::vector<double> fractions;
-  for (const auto& [fraction, stage] : record.reports)
+  for (const auto& [fraction, stage] : run.record.reports)
   {
     if (stage == "optimisation" && (fractions.empty() || fraction > fractions.back()))
     {
