@@ -69,10 +69,11 @@ constexpr double kSurfaceCollapseLowestFloor = 1e-6;
 
 /// Collapses surface edge (a, b) onto b when no new tet falls below the floor or below the
 /// worst tet of a's ball, whichever is lower. The tets behind the surface are the coarse
-/// input's, cut by the splits into fans that are needles in the metric: a fixed floor of 1e-3
-/// blocked 88% of the collapses where a layer meets a wall and left a fifth of the boundary
-/// edges below 0.5 (cube-linear interpolated from the CLI's 10^3 box: 5012 of 24.5k), which
-/// the placement then ran into and the first optimisation cycle re-made (59k changes).
+/// input's, cut by the splits into fans that are needles in the metric. Where a layer meets a
+/// wall a fixed floor of 1e-3 refused most collapses (cube-linear interpolated from the CLI's
+/// 10^3 box: 6964 of 20274 short edges collapsed in the first pass) and left a fifth of the
+/// boundary edges below 0.5 (5012 of 24.5k), which the placement then ran into and the first
+/// optimisation cycle re-made (59k changes).
 bool collapseSurfaceEdge(AdaptContext& ctx, int a, int b, double maxLength)
 {
   if (!collapseAllowedByBoundary(ctx, a, b))
