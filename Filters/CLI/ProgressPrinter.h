@@ -17,12 +17,14 @@ namespace cli
 {
 
 /// While alive, prints "metricalign adapt: [  12.3 s]  37% optimisation" to stderr when the
-/// filter's stage (its progress text) changes and every 10% within a stage. A run of minutes is
-/// then visibly alive and says where its time goes.
+/// filter's stage (its progress text) changes, every 10% within a stage, and at least every
+/// 30 s in which the progress advanced. A run of minutes is then visibly alive and says where
+/// its time goes.
 class ProgressPrinter
 {
 public:
-  ProgressPrinter(vtkAlgorithm* filter, const std::string& what);
+  /// `quietSecondsAtMost`: the longest time without a line while the progress advances.
+  ProgressPrinter(vtkAlgorithm* filter, const std::string& what, double quietSecondsAtMost = 30.0);
   ~ProgressPrinter();
   ProgressPrinter(const ProgressPrinter&) = delete;
   ProgressPrinter& operator=(const ProgressPrinter&) = delete;
@@ -38,6 +40,9 @@ private:
   std::chrono::steady_clock::time_point Start;
   std::string LastStage;
   int LastTenth = -1;
+  double LastSeconds = 0.0;
+  double LastFraction = 0.0;
+  double QuietSecondsAtMost;
 };
 
 } // namespace cli
