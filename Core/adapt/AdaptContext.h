@@ -15,6 +15,8 @@
 #include "common/Progress.h"
 #include "metric/MetricField.h"
 
+#include <algorithm>
+
 namespace metricalign
 {
 
@@ -39,6 +41,7 @@ public:
   AdaptStats& stats;
   ProgressObserver& progress;
   const char* stage = "";
+  double lastStageReport = 0.0;
   /// Cap on the live vertices (a metric the operators cannot follow must not run away).
   std::size_t maxVertices = 0;
   /// True (and noted in the stats) when no vertex may be added: maxVertices are live, or
@@ -106,6 +109,21 @@ public:
   Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
 
   /// Throws AbortedError when the observer asks to stop (checked every 64 calls).
+  /// The overall fraction range of the current stage (set by the stage timer), so that a
+  /// long stage can report how far it got.
+  double stageFrom = 0.0;
+  double stageTo = 0.0;
+  /// Reports `share` (clamped to [0, 1]) of the current stage as done; never goes back.
+  void reportStageShare(double share)
+  {
+    const double f = stageFrom + (stageTo - stageFrom) * std::min(1.0, std::max(0.0, share));
+    if (f > lastStageReport)
+    {
+      lastStageReport = f;
+      progress.progress(f, stage);
+    }
+  }
+
   void poll()
   {
     if ((++pollCount & 63u) == 0 && progress.shouldAbort())

@@ -3,10 +3,18 @@
 #include "adapt/CavityInsertion.h"
 #include "adapt/PointPlacement.h"
 
+#include <algorithm>
 #include <deque>
 
 namespace metricalign
 {
+
+namespace
+{
+/// Insertions between two progress reports (a power of two). The 10M-tet run's placement
+/// took 95 s without one.
+constexpr std::size_t kInsertionsPerReport = 256;
+} // namespace
 
 std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
 {
@@ -68,6 +76,12 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
       continue;
     }
     ++inserted;
+    if ((inserted & (kInsertionsPerReport - 1)) == 0)
+    {
+      // About one interior point per 6 predicted tets: a share of the stage, not a promise.
+      ctx.reportStageShare(
+        0.95 * static_cast<double>(inserted) / std::max(1.0, ctx.stats.predictedTets / 6.0));
+    }
     // The new point's faces, each seen from its own new tet, join the front.
     for (int t : newTets)
     {

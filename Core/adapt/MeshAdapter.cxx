@@ -34,10 +34,14 @@ public:
     , progress(p)
   {
   }
-  void begin(const char* name, double fraction)
+  /// Starts stage `name` at overall `fraction`; `until` (if later) is where the next stage
+  /// starts, for reports from within this one (AdaptContext::reportStageShare).
+  void begin(const char* name, double fraction, double until = 0.0)
   {
     end();
     ctx.stage = name;
+    ctx.stageFrom = fraction;
+    ctx.stageTo = std::max(fraction, until);
     current = name;
     start = Clock::now();
     progress.progress(fraction, name);
@@ -613,7 +617,7 @@ AdaptResult adaptMesh(
     }
 
     // Every stage is timed even when kept points skip it: the summary keeps one shape.
-    timer.begin("placement", 0.2);
+    timer.begin("placement", 0.2, 0.4);
     if (!keepPoints)
     {
       placeVolumePoints(ctx);

@@ -535,6 +535,24 @@ TEST(Adapt, OptimisationProgressMovesWithinACycle)
   EXPECT_GE(fractions.size(), 4u);
 }
 
+TEST(Adapt, StandardPlacementReportsProgressWithinItsStage)
+{
+  // The 10M-tet run's placement took 95 s without a report: the front reports as it goes.
+  const RecordedRun run = recordUniformBoxRun(0);
+  ASSERT_TRUE(run.result.ok) << run.result.message;
+  ASSERT_GT(run.result.stats.inserted, 1024u);
+  std::vector<double> fractions;
+  for (const auto& [fraction, stage] : run.record.reports)
+  {
+    if (stage == "placement" && (fractions.empty() || fraction > fractions.back()))
+    {
+      fractions.push_back(fraction);
+    }
+  }
+  ASSERT_GE(fractions.size(), 3u);
+  EXPECT_LT(fractions.back(), 0.4) << "past the next stage's start";
+}
+
 TEST(Adapt, AbortIsHonoured)
 {
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
