@@ -41,6 +41,10 @@ public:
   AdaptStats& stats;
   ProgressObserver& progress;
   const char* stage = "";
+  /// The overall fraction range of the current stage (set by the stage timer), so that a
+  /// long stage can report how far it got (reportStageShare).
+  double stageFrom = 0.0;
+  double stageTo = 0.0;
   double lastStageReport = 0.0;
   /// Cap on the live vertices (a metric the operators cannot follow must not run away).
   std::size_t maxVertices = 0;
@@ -108,11 +112,6 @@ public:
 
   Metric metricAt(const Vec3& p) { return field.evaluate(p, &hint); }
 
-  /// Throws AbortedError when the observer asks to stop (checked every 64 calls).
-  /// The overall fraction range of the current stage (set by the stage timer), so that a
-  /// long stage can report how far it got.
-  double stageFrom = 0.0;
-  double stageTo = 0.0;
   /// Reports `share` (clamped to [0, 1]) of the current stage as done; never goes back.
   void reportStageShare(double share)
   {
@@ -124,6 +123,7 @@ public:
     }
   }
 
+  /// Throws AbortedError when the observer asks to stop (checked every 64 calls).
   void poll()
   {
     if ((++pollCount & 63u) == 0 && progress.shouldAbort())

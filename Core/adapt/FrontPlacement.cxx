@@ -14,6 +14,9 @@ namespace
 /// Insertions between two progress reports (a power of two). The 10M-tet run's placement
 /// took 95 s without one.
 constexpr std::size_t kInsertionsPerReport = 256;
+/// Predicted tets per point the front places (about one interior point per 6): the progress
+/// is a share of the stage, not a promise.
+constexpr double kPredictedTetsPerPlacedPoint = 6.0;
 } // namespace
 
 std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
@@ -78,9 +81,8 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
     ++inserted;
     if ((inserted & (kInsertionsPerReport - 1)) == 0)
     {
-      // About one interior point per 6 predicted tets: a share of the stage, not a promise.
-      ctx.reportStageShare(
-        0.95 * static_cast<double>(inserted) / std::max(1.0, ctx.stats.predictedTets / 6.0));
+      const double expected = ctx.stats.predictedTets / kPredictedTetsPerPlacedPoint;
+      ctx.reportStageShare(0.95 * static_cast<double>(inserted) / std::max(1.0, expected));
     }
     // The new point's faces, each seen from its own new tet, join the front.
     for (int t : newTets)
