@@ -653,7 +653,7 @@ AdaptResult adaptMesh(
     if (refill)
     {
       reorderSpatially(ctx, kSpatialOrderMinTets);
-      optimise(ctx, false, 0.8, 0.95);
+      optimise(ctx, false, 0.8, 0.93); // up to the repair stage's start
     }
     timer.begin("repair", 0.93);
     if (options.maxIterations > 0)

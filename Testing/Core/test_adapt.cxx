@@ -553,6 +553,29 @@ TEST(Adapt, StandardPlacementReportsProgressWithinItsStage)
   EXPECT_LT(fractions.back(), 0.4) << "past the next stage's start";
 }
 
+TEST(Adapt, ProgressNeverGoesBackThroughARefilledLattice)
+{
+  // An orthogonal run from a coarse input grows its lattice twice; the second optimisation's
+  // share must end before the worst-tet repair's stage starts.
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.01, 0.1);
+  const AdaptInput in = inputOf(box, metric);
+  AdaptOptions o;
+  o.placement = PointPlacement::Orthogonal;
+  ProgressRecord record;
+  const AdaptResult r = adaptMesh(in, o, record);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_TRUE(r.stats.latticeRefilled);
+  double previous = 0.0;
+  std::string previousStage;
+  for (const auto& [fraction, stage] : record.reports)
+  {
+    EXPECT_GE(fraction, previous) << previousStage << " then " << stage;
+    previous = fraction;
+    previousStage = stage;
+  }
+}
+
 TEST(Adapt, AbortIsHonoured)
 {
   const testmesh::Mesh box = testmesh::box(4, 4, 4);
