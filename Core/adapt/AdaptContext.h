@@ -123,6 +123,21 @@ public:
     }
   }
 
+  /// A placement's progress from its count of inserted points (the 10M-tet run's placement
+  /// ran 95 s without a report): every 256th point reports its share of the points the
+  /// predicted tet count implies (about one per 6 tets), at most 95% of the stage, since a
+  /// lattice may place more. The share is an estimate, not a promise.
+  void reportPlacedPoints(std::size_t placed)
+  {
+    constexpr std::size_t pointsPerReport = 256; // a power of two
+    constexpr double predictedTetsPerPlacedPoint = 6.0;
+    if (placed > 0 && (placed & (pointsPerReport - 1)) == 0)
+    {
+      const double expected = stats.predictedTets / predictedTetsPerPlacedPoint;
+      reportStageShare(std::min(0.95, static_cast<double>(placed) / std::max(1.0, expected)));
+    }
+  }
+
   /// Throws AbortedError when the observer asks to stop (checked every 64 calls).
   void poll()
   {

@@ -9,16 +9,6 @@
 namespace metricalign
 {
 
-namespace
-{
-/// Insertions between two progress reports (a power of two). The 10M-tet run's placement
-/// took 95 s without one.
-constexpr std::size_t kInsertionsPerReport = 256;
-/// Predicted tets per point the front places (about one interior point per 6): the progress
-/// is a share of the stage, not a promise.
-constexpr double kPredictedTetsPerPlacedPoint = 6.0;
-} // namespace
-
 std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -78,12 +68,7 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
     {
       continue;
     }
-    ++inserted;
-    if ((inserted & (kInsertionsPerReport - 1)) == 0)
-    {
-      const double expected = ctx.stats.predictedTets / kPredictedTetsPerPlacedPoint;
-      ctx.reportStageShare(0.95 * static_cast<double>(inserted) / std::max(1.0, expected));
-    }
+    ctx.reportPlacedPoints(++inserted);
     // The new point's faces, each seen from its own new tet, join the front.
     for (int t : newTets)
     {

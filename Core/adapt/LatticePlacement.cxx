@@ -551,7 +551,7 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
         countInsertStatus(ctx.stats, st);
         if (st == InsertStatus::Inserted)
         {
-          ++inserted;
+          ctx.reportPlacedPoints(++inserted);
           parity.resize(mesh.points.size(), -1);
           parity[pv] = static_cast<signed char>(par);
           front.push_back(pv);
@@ -633,7 +633,7 @@ std::size_t placeLattice(AdaptContext& ctx)
     countInsertStatus(ctx.stats, st);
     if (st == InsertStatus::Inserted)
     {
-      ++inserted;
+      ctx.reportPlacedPoints(++inserted);
       parity.resize(mesh.points.size(), -1);
       parity[pv] = static_cast<signed char>(n.parity);
       front.push_back(pv);

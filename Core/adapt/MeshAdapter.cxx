@@ -367,8 +367,6 @@ double predictTetCount(const std::vector<Vec3>& points, const std::vector<std::a
 
 namespace
 {
-/// The optimisation cycles, until a cycle changes less than 0.2% of the tets or the
-/// iteration cap; progress from `from` to `to`.
 /// Changes fell by less than 15% over the last two cycles: the cycles churn in place.
 bool changesPlateaued(const std::vector<std::size_t>& changes)
 {
@@ -398,8 +396,11 @@ double optimisationShareDone(
   return std::clamp(share, 0.0, 1.0);
 }
 
-void optimise(AdaptContext& ctx, bool keptInput, double from, double to)
+/// The optimisation cycles, until a cycle changes less than 0.2% of the tets or the
+/// iteration cap; progress over the current stage's range (the stage timer's).
+void optimise(AdaptContext& ctx, bool keptInput)
 {
+  const double from = ctx.stageFrom, to = ctx.stageTo;
   MutableTetMesh& mesh = ctx.mesh;
   AdaptStats& stats = ctx.stats;
   const AdaptOptions& options = ctx.options;
@@ -629,13 +630,13 @@ AdaptResult adaptMesh(
     }
     ctx.inputVertexCount = 0;
 
-    timer.begin("optimisation", 0.45);
+    timer.begin("optimisation", 0.45, 0.7);
     reorderSpatially(ctx, kSpatialOrderMinTets);
-    optimise(ctx, keepPoints, 0.45, 0.7);
+    optimise(ctx, keepPoints);
 
     // The lattice is grown a second time, into the optimised mesh emptied of its interior
     // points; the optimised surface stays (see kRefillBelowInputBand).
-    timer.begin("refill", 0.7);
+    timer.begin("refill", 0.7, 0.8);
     const bool refill = !keepPoints && options.refillLattice && meshIsLattice(stats, options) &&
       stats.inputEdgesInBand <
         (stats.pointLocalFlood ? kRefillBelowInputBand : kRefillStraightBelowInputBand);
@@ -649,11 +650,11 @@ AdaptResult adaptMesh(
       ctx.inputVertexCount = 0;
       ctx.sweeps = {};
     }
-    timer.begin("refill_optimisation", 0.8);
+    timer.begin("refill_optimisation", 0.8, 0.93); // up to the repair stage's start
     if (refill)
     {
       reorderSpatially(ctx, kSpatialOrderMinTets);
-      optimise(ctx, false, 0.8, 0.93); // up to the repair stage's start
+      optimise(ctx, false);
     }
     timer.begin("repair", 0.93);
     if (options.maxIterations > 0)

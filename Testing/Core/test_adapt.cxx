@@ -535,22 +535,62 @@ TEST(Adapt, OptimisationProgressMovesWithinACycle)
   EXPECT_GE(fractions.size(), 4u);
 }
 
+namespace
+{
+/// The increasing fractions reported in `stage`.
+std::vector<double> risingFractionsOf(const ProgressRecord& record, const std::string& stage)
+{
+  std::vector<double> fractions;
+  for (const auto& [fraction, name] : record.reports)
+  {
+    if (name == stage && (fractions.empty() || fraction > fractions.back()))
+    {
+      fractions.push_back(fraction);
+    }
+  }
+  return fractions;
+}
+} // namespace
+
 TEST(Adapt, StandardPlacementReportsProgressWithinItsStage)
 {
   // The 10M-tet run's placement took 95 s without a report: the front reports as it goes.
   const RecordedRun run = recordUniformBoxRun(0);
   ASSERT_TRUE(run.result.ok) << run.result.message;
   ASSERT_GT(run.result.stats.inserted, 1024u);
-  std::vector<double> fractions;
-  for (const auto& [fraction, stage] : run.record.reports)
-  {
-    if (stage == "placement" && (fractions.empty() || fraction > fractions.back()))
-    {
-      fractions.push_back(fraction);
-    }
-  }
+  const std::vector<double> fractions = risingFractionsOf(run.record, "placement");
   ASSERT_GE(fractions.size(), 3u);
   EXPECT_LT(fractions.back(), 0.4) << "past the next stage's start";
+}
+
+TEST(Adapt, LatticeAndFloodPlacementsReportProgressWithinTheirStage)
+{
+  // The orthogonal placement grows a straight lattice (uniform metric) or the point-local
+  // flood (polar-1's turning frame); both report as their points go in, within the stage.
+  struct Case
+  {
+    AnalyticMetric metric;
+    bool flood;
+  };
+  const Case cases[] = { { AnalyticMetric(AnalyticMetricKind::Uniform, 0.07, 0.07), false },
+    { AnalyticMetric(AnalyticMetricKind::Polar1, 0.01, 0.06), true } };
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  for (const Case& c : cases)
+  {
+    const AdaptInput in = inputOf(box, c.metric);
+    AdaptOptions o;
+    o.placement = PointPlacement::Orthogonal;
+    o.maxIterations = 0;
+    ProgressRecord record;
+    const AdaptResult r = adaptMesh(in, o, record);
+    ASSERT_TRUE(r.ok) << r.message;
+    ASSERT_EQ(r.stats.placementUsed, "orthogonal");
+    ASSERT_EQ(r.stats.pointLocalFlood, c.flood);
+    ASSERT_GT(r.stats.inserted, 1024u);
+    const std::vector<double> fractions = risingFractionsOf(record, "placement");
+    EXPECT_GE(fractions.size(), 3u) << (c.flood ? "flood" : "lattice");
+    EXPECT_LT(fractions.back(), 0.4) << "past the next stage's start";
+  }
 }
 
 TEST(Adapt, ProgressNeverGoesBackThroughARefilledLattice)
