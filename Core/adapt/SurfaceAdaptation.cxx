@@ -62,6 +62,16 @@ double meanOfInterpolatedExp(const std::array<double, 3>& y)
   }
   return sum / count;
 }
+/// Once the splits have made this many points per predicted surface point, each further split
+/// pass follows a collapse pass. Midpoint splits refine isotropically: where the metric is much
+/// finer across the surface than along it (a 10^4:1 slab over a coarse input), splitting two
+/// long edges of a triangle leaves a short edge between their midpoints, and the splits alone
+/// made 10x the predicted points before the budget stopped them (the slab's surface then had
+/// 2.8x its points, 72% of its edges in band, and the volume stages spent 20 s removing them).
+/// Collapsing from the first pass on changed the volume's results on ordinary inputs (hex
+/// regions, orthogonal: median orthogonality 10.8 -> 24.8 deg); from 2x they are untouched.
+constexpr double kCollapsesFromSplitsPerPredicted = 2.0;
+
 /// Quality floor of the surface collapses' new tets, unless a's ball has worse already.
 constexpr double kSurfaceCollapseFloor = 1e-3;
 /// The lowest floor: the new tets stay well clear of flat.
@@ -129,6 +139,45 @@ double predictSurfaceVertexCount(const MutableTetMesh& mesh)
   return 0.5 * area / unitTriangle;
 }
 
+namespace
+{
+/// One pass of collapses along the surface over the boundary edges shorter than 1/sqrt 2,
+/// shortest first; returns how many were done. `edges` is scratch.
+std::size_t collapseShortBoundaryEdges(AdaptContext& ctx, std::vector<std::array<int, 2>>& edges)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const double shortEdge = 1.0 / std::sqrt(2.0);
+  const double longEdge = std::sqrt(2.0);
+  boundaryEdges(mesh, edges);
+  std::vector<std::pair<double, std::array<int, 2>>> todo;
+  for (const auto& e : edges)
+  {
+    const double l = ctx.edgeLength(e[0], e[1]);
+    if (l < shortEdge)
+    {
+      todo.push_back({ l, e });
+    }
+  }
+  std::sort(todo.begin(), todo.end());
+  std::size_t done = 0;
+  for (const auto& [l, e] : todo)
+  {
+    ctx.poll();
+    (void)l;
+    if (mesh.vertexTet[e[0]] < 0 || mesh.vertexTet[e[1]] < 0)
+    {
+      continue;
+    }
+    if (collapseSurfaceEdge(ctx, e[0], e[1], longEdge) ||
+      collapseSurfaceEdge(ctx, e[1], e[0], longEdge))
+    {
+      ++done;
+    }
+  }
+  return done;
+}
+} // namespace
+
 void adaptSurface(AdaptContext& ctx)
 {
   if (ctx.options.keepInputBoundary)
@@ -141,8 +190,15 @@ void adaptSurface(AdaptContext& ctx)
   const double predicted = predictSurfaceVertexCount(mesh);
   const std::size_t budget = mesh.points.size() +
     static_cast<std::size_t>(std::max(1000.0, ctx.options.surfaceVertexCapFactor * predicted));
+  const std::size_t startPoints = mesh.points.size();
   for (int pass = 0; pass < 60; ++pass)
   {
+    if (pass > 0 &&
+      static_cast<double>(mesh.points.size() - startPoints) >
+        kCollapsesFromSplitsPerPredicted * predicted)
+    {
+      collapseShortBoundaryEdges(ctx, edges);
+    }
     boundaryEdges(mesh, edges);
     std::vector<std::pair<double, std::array<int, 2>>> todo;
     for (const auto& e : edges)
@@ -181,36 +237,9 @@ void adaptSurface(AdaptContext& ctx)
       break;
     }
   }
-  const double shortEdge = 1.0 / std::sqrt(2.0);
   for (int pass = 0; pass < 10; ++pass)
   {
-    boundaryEdges(mesh, edges);
-    std::vector<std::pair<double, std::array<int, 2>>> todo;
-    for (const auto& e : edges)
-    {
-      const double l = ctx.edgeLength(e[0], e[1]);
-      if (l < shortEdge)
-      {
-        todo.push_back({ l, e });
-      }
-    }
-    std::sort(todo.begin(), todo.end());
-    std::size_t done = 0;
-    for (const auto& [l, e] : todo)
-    {
-      ctx.poll();
-      (void)l;
-      if (mesh.vertexTet[e[0]] < 0 || mesh.vertexTet[e[1]] < 0)
-      {
-        continue;
-      }
-      if (collapseSurfaceEdge(ctx, e[0], e[1], longEdge) ||
-        collapseSurfaceEdge(ctx, e[1], e[0], longEdge))
-      {
-        ++done;
-      }
-    }
-    if (done == 0)
+    if (collapseShortBoundaryEdges(ctx, edges) == 0)
     {
       break;
     }

@@ -6,8 +6,9 @@
 /// boundary edges shorter than 1/sqrt 2 are collapsed along the surface (never through a
 /// corner, ridge points only along their ridge), each making no tet worse than mean ratio 1e-3
 /// or than the worst tet it replaces, whichever is lower (the tets behind a refined surface
-/// are the coarse input's, often needles in the metric). Every step keeps all tets certainly
-/// positive.
+/// are the coarse input's, often needles in the metric). Once the splits have made twice the
+/// predicted surface points, each split pass follows a collapse pass. Every step keeps all
+/// tets certainly positive.
 /// Nothing happens with keepInputBoundary.
 /// The splits stop after AdaptOptions::surfaceVertexCapFactor times the surface's predicted
 /// points (at least 1000; its metric area over that of a unit equilateral triangle, halved):

@@ -138,3 +138,53 @@ TEST(SurfaceAdaptation, ALayerMeetingAWallLeavesFewShortBoundaryEdges)
   EXPECT_LT(static_cast<double>(shortEdges), 0.06 * static_cast<double>(edges.size()))
     << shortEdges << " of " << edges.size() << " boundary edges below 0.5";
 }
+
+TEST(SurfaceAdaptation, AMetricFarFinerAcrossASlabThanItsInputEndsNearThePredictedPoints)
+{
+  // A slab 10 x 10 x 0.01 of 10 x 10 x 2 hexes, sizes 1, 1 and 1e-4 (the robustness sweep's
+  // c09_aniso1e4_slab): on its side faces two long edges of each split triangle leave a
+  // short edge between their midpoints. With the splits alone they made 10x the predicted
+  // points before the budget stopped them, and left 2.8x on the surface, 16% of its edges
+  // longer than sqrt 2; once the splits pass 2x, collapses between them keep the count down.
+  testmesh::Mesh slab = testmesh::box(10, 10, 2);
+  for (Vec3& p : slab.points)
+  {
+    p = Vec3(10.0 * p[0], 10.0 * p[1], 0.01 * p[2]);
+  }
+  const Metric sizes = Metric::fromSizes(Vec3(1.0, 1.0, 1e-4), Mat3::Identity());
+  const std::vector<Metric> vertexMetrics(slab.points.size(), sizes);
+  const BackgroundMesh background(TetMesh{ slab.points, slab.tets }, vertexMetrics);
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, background, options, stats, progress };
+  ASSERT_TRUE(mesh.build(slab.points, slab.tets, nullptr));
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+  {
+    mesh.setMetric(static_cast<int>(v), vertexMetrics[v]);
+  }
+  boundary.build(mesh, 30.0, nullptr, nullptr);
+  ctx.maxVertices = 10000000;
+  const double predicted = predictSurfaceVertexCount(mesh);
+  adaptSurface(ctx);
+  EXPECT_TRUE(stats.surfaceBudgetMessage.empty()) << stats.surfaceBudgetMessage;
+  std::vector<std::array<int, 2>> edges;
+  boundaryEdges(mesh, edges);
+  std::vector<char> onSurface(mesh.points.size(), 0);
+  std::size_t surfacePoints = 0, longEdges = 0;
+  for (const auto& e : edges)
+  {
+    longEdges += ctx.edgeLength(e[0], e[1]) > std::sqrt(2.0) ? 1 : 0;
+    for (int v : e)
+    {
+      surfacePoints += onSurface[v] ? 0 : 1;
+      onSurface[v] = 1;
+    }
+  }
+  EXPECT_LT(static_cast<double>(surfacePoints), 1.5 * predicted)
+    << surfacePoints << " surface points for " << predicted << " predicted";
+  EXPECT_LT(static_cast<double>(longEdges), 0.01 * static_cast<double>(edges.size()))
+    << longEdges << " of " << edges.size() << " boundary edges above sqrt 2";
+}
