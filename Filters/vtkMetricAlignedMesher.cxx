@@ -7,6 +7,8 @@
 #include "adapt/MeshAdapter.h"
 #include "mesh/BackgroundMesh.h"
 #include "mesh/CoincidentPoints.h"
+#include "mesh/MeshEdges.h"
+#include "metric/MetricGradation.h"
 #include "metric/MetricInterpolation.h"
 #include "quality/MeshQuality.h"
 
@@ -247,6 +249,25 @@ int vtkMetricAlignedMesher::RequestData(
          "internal crack.");
   }
   completeSteinerMetrics(cells.mesh, metrics);
+  if (this->Gradation > 0.0)
+  {
+    if (!(this->Gradation > 1.0))
+    {
+      vtkErrorMacro("Gradation must be above 1 (sizes grow by at most that factor per unit "
+                    "metric length), or 0 for none; it is "
+        << this->Gradation << ".");
+      return 0;
+    }
+    this->SetProgressText("grading the metric");
+    const GradationResult graded = applyGradation(metrics, cells.mesh.points,
+      extractEdges(cells.mesh.tets, cells.mesh.points.size()).edges, this->Gradation);
+    if (!graded.converged)
+    {
+      vtkWarningMacro("The metric gradation did not converge in "
+        << graded.iterations << " sweeps over the input's edges; the metric is graded only "
+        << "in part.");
+    }
+  }
 
   std::vector<int> tetRegion;
   vtkDataArray* regions =
@@ -384,6 +405,7 @@ void vtkMetricAlignedMesher::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepInputBoundary: " << this->KeepInputBoundary << "\n";
   os << indent << "RefillLattice: " << this->RefillLattice << "\n";
   os << indent << "WallTraces: " << this->WallTraces << "\n";
+  os << indent << "Gradation: " << this->Gradation << "\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "AllowLargeOutput: " << this->AllowLargeOutput << "\n";
   os << indent << "RepairMetric: " << this->RepairMetric << "\n";

@@ -92,7 +92,16 @@ public:
   ///@}
 
   ///@{
-  /// Cap on optimisation cycles. Range [1, 100]; default 10.
+  /// Size gradation beta applied to the input metric before meshing (sizes grow at most by a
+  /// factor beta per unit metric length along the input's edges, MetricGradation.h); the
+  /// output's "Metric" is then the graded one. Must be above 1; 0 (the default) meshes the
+  /// metric as given. Range [0, 1000].
+  vtkSetClampMacro(Gradation, double, 0.0, 1000.0);
+  vtkGetMacro(Gradation, double);
+  ///@}
+
+  ///@{
+  /// Cap on optimisation cycles. Range [1, 100]; default 30.
   vtkSetClampMacro(MaximumIterations, int, 1, 100);
   vtkGetMacro(MaximumIterations, int);
   ///@}
@@ -154,6 +163,7 @@ protected:
   bool KeepInputBoundary = false;
   bool RefillLattice = true;
   bool WallTraces = true;
+  double Gradation = 0.0;
   int MaximumIterations = 30;
   bool AllowLargeOutput = false;
   bool RepairMetric = false;

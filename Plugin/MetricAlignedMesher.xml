@@ -123,6 +123,18 @@
           Summary key "lattice_refilled". Default on.
         </Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Gradation" label="Gradation" command="SetGradation"
+        number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>
+          Size gradation beta applied to the input metric before meshing: sizes grow at most by
+          a factor beta per unit metric length along the input's edges (e.g. 1.5; must be above
+          1). A metric computed from a solution with shocks or jumps (a raw Hessian metric) asks
+          for size changes no mesh can follow; graded, its edges can all be near unit length.
+          The output's Metric array is then the graded metric, which the mesh conforms to.
+          0 meshes the metric as given. Range [0, 1000]; default 0.
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaximumIterations" label="Maximum Iterations"
         command="SetMaximumIterations" number_of_elements="1" default_values="30">
         <IntRangeDomain name="range" min="1" max="100"/>

@@ -52,6 +52,8 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
       "unknown --input-points '" + inputPoints + "' (auto, replace or keep)");
   if (args.has("--feature-angle"))
     mesher->SetFeatureAngle(args.number("--feature-angle", 30.0));
+  if (args.has("--gradation"))
+    mesher->SetGradation(args.number("--gradation", 0.0));
   if (args.has("--max-iterations"))
     mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 30)));
   mesher->SetKeepInputBoundary(args.has("--keep-boundary"));

@@ -18,7 +18,7 @@ const Command kCommands[] = {
   { "adapt",
     "metricalign adapt IN [--metric ARRAY] -o OUT.vtu [--placement standard|aligned|orthogonal]\n"
     "            [--input-points auto|replace|keep] [--json FILE] [--feature-angle DEG]\n"
-    "            [--keep-boundary] [--single-fill] [--no-wall-traces]\n"
+    "            [--keep-boundary] [--single-fill] [--no-wall-traces] [--gradation B]\n"
     "            [--max-iterations N]\n"
     "            [--allow-large] [--quality] [--repair] [--progress]",
     runAdaptCommand },
