@@ -567,7 +567,29 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 
 } // namespace
 
-std::size_t placeLattice(AdaptContext& ctx)
+namespace
+{
+/// Share of the edges between two lattice nodes (`parity[v] >= 0`) longer than 10.
+double ownFarEdgeShare(AdaptContext& ctx, const std::vector<signed char>& parity)
+{
+  auto onLattice = [&](int v)
+  { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
+  std::vector<std::array<int, 2>> edges;
+  ctx.mesh.edges(edges);
+  std::size_t own = 0, far = 0;
+  for (const auto& e : edges)
+  {
+    if (onLattice(e[0]) && onLattice(e[1]))
+    {
+      ++own;
+      far += ctx.edgeLength(e[0], e[1]) > 10.0 ? 1 : 0;
+    }
+  }
+  return own ? static_cast<double>(far) / static_cast<double>(own) : 0.0;
+}
+} // namespace
+
+LatticeFill placeLattice(AdaptContext& ctx)
 {
   struct LatticeCavities
   {
@@ -946,12 +968,17 @@ std::size_t placeLattice(AdaptContext& ctx)
     plans.push_back(planLattice(seedTets[k], ctx.latticeSeeds[k]));
     if (!plans.back().straight)
     {
-      return placeFlood(ctx, seedTets);
+      return { placeFlood(ctx, seedTets), 0.0 };
     }
   }
   for (LatticePlan& plan : plans)
   {
     insertPlan(plan);
+  }
+  const double far = ownFarEdgeShare(ctx, parity);
+  if (far > kMaxOwnFarEdgeShare)
+  {
+    return { inserted, far };
   }
   // Re-seed where the lattice did not reach: the point-local flood from there.
   FloodFrames frames;
@@ -971,6 +998,6 @@ std::size_t placeLattice(AdaptContext& ctx)
   };
   front.clear();
   inserted += reseedUnreached(ctx, heavy, parity, front, flood);
-  return inserted;
+  return { inserted, 0.0 };
 }
 } // namespace metricalign

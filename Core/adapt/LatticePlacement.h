@@ -30,8 +30,23 @@
 namespace metricalign
 {
 
-/// Returns the number of points inserted.
-std::size_t placeLattice(AdaptContext& ctx);
+struct LatticeFill
+{
+  std::size_t inserted = 0; ///< points inserted
+  /// Set (> 0) when the straight lattice stopped before its re-seeding because this share of
+  /// the edges between its own nodes is longer than 10 (kMaxOwnFarEdgeShare): the metric
+  /// changes too fast across a lattice step, and the caller undoes the lattice.
+  double stoppedAtFarShare = 0.0;
+};
+
+/// Share of the straight lattice's own edges (both ends lattice nodes) longer than 10 above
+/// which it stops before re-seeding. Connected lattices stay at or below 0.34% (the robustness
+/// sweep's inputs); those that failed reached 4.6% (a slab 1.3 units thick) and 11.3% (a
+/// 10^4:1 layer graded over 60 steps), and their re-seeding took 8-16 s of a run whose
+/// lattice was then undone.
+constexpr double kMaxOwnFarEdgeShare = 0.02;
+
+LatticeFill placeLattice(AdaptContext& ctx);
 
 /// Optimisation bands that keep the lattice (repair only what leaves [0.4, 2.5] or is poor).
 OptimizationBands latticeOptimizationBands();

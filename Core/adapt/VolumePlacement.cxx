@@ -64,16 +64,18 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
       const BoundaryModel boundaryBefore = ctx.boundary;
       const std::vector<double> weightBefore = ctx.weight;
       const std::size_t wallTracesBefore = ctx.stats.wallTraces;
-      n = placeLattice(ctx);
+      const LatticeFill fill = placeLattice(ctx);
+      n = fill.inserted;
       ctx.stats.placementUsed = "orthogonal";
-      if (latticeCouldNotGrow(ctx, n))
+      if (fill.stoppedAtFarShare == 0.0 && latticeCouldNotGrow(ctx, n))
       {
         n += placeFromFrontFaces(ctx, false);
         ctx.stats.placementUsed = "standard";
         break;
       }
-      const double far = farConnectionShare(ctx);
-      if (far > kMaxFarConnectionShare)
+      const bool stopped = fill.stoppedAtFarShare > 0.0;
+      const double far = stopped ? fill.stoppedAtFarShare : farConnectionShare(ctx);
+      if (stopped || far > kMaxFarConnectionShare)
       {
         // Undone rather than cleared: its points do not all collapse away, and what is left
         // of them (with the wall traces it moved the surface to) cost the front 20% of the
@@ -86,9 +88,10 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
         ctx.stats.placementUsed = "standard";
         std::ostringstream o;
         o.precision(3);
-        o << "orthogonal placement: the lattice left " << 100.0 * far
-          << "% of its edges longer than 10 (the metric changes too fast across a lattice step "
-             "for a right-angle connection); the standard front placed the volume instead";
+        o << "orthogonal placement: the lattice left " << 100.0 * far << "% of "
+          << (stopped ? "the edges between its nodes" : "its edges")
+          << " longer than 10 (the metric changes too fast across a lattice step for a "
+             "right-angle connection); the standard front placed the volume instead";
         ctx.stats.placementFallback = o.str();
       }
       break;

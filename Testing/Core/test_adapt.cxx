@@ -796,6 +796,10 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
   expectValid(orthogonal, 1.0);
   EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
   EXPECT_NE(orthogonal.stats.placementFallback.find("longer than 10"), std::string::npos);
+  // The lattice's own edges show it before the re-seeding, which is then not grown.
+  EXPECT_NE(orthogonal.stats.placementFallback.find("of the edges between its nodes"),
+    std::string::npos)
+    << orthogonal.stats.placementFallback;
   EXPECT_TRUE(orthogonal.stats.vertexCapStage.empty()) << orthogonal.stats.vertexCapStage;
   EXPECT_EQ(orthogonal.stats.wallTraces, 0u) << "the lattice's wall traces were undone";
   EXPECT_GT(orthogonal.stats.edgesInBand, 0.95);
