@@ -40,6 +40,9 @@ namespace
 {
 using namespace metricalign;
 
+/// Share of the progress bar given to the metric gradation, when it runs.
+constexpr double kGradationShare = 0.05;
+
 /// Metrics for points the tetrahedralisation added (hex centroids): the log-Euclidean mean of
 /// the metrics of their neighbours in the tets that contain them.
 void completeSteinerMetrics(const TetMesh& mesh, std::vector<Metric>& metrics)
@@ -259,8 +262,18 @@ int vtkMetricAlignedMesher::RequestData(
       return 0;
     }
     this->SetProgressText("grading the metric");
-    const GradationResult graded = applyGradation(metrics, cells.mesh.points,
-      extractEdges(cells.mesh.tets, cells.mesh.points.size()).edges, this->Gradation);
+    AlgorithmProgress gradationProgress(this, 0.0, kGradationShare);
+    GradationResult graded;
+    try
+    {
+      graded = applyGradation(metrics, cells.mesh.points,
+        extractEdges(cells.mesh.tets, cells.mesh.points.size()).edges, this->Gradation, 100,
+        &gradationProgress);
+    }
+    catch (const AbortedError&)
+    {
+      return 1; // aborted: empty output, as when the mesher is aborted
+    }
     if (!graded.converged)
     {
       vtkWarningMacro("The metric gradation did not converge in "
@@ -308,7 +321,7 @@ int vtkMetricAlignedMesher::RequestData(
   options.maxIterations = this->MaximumIterations;
   options.allowLargeOutput = this->AllowLargeOutput;
 
-  AlgorithmProgress progress(this, 0.0, 0.85);
+  AlgorithmProgress progress(this, this->Gradation > 0.0 ? kGradationShare : 0.0, 0.85);
   const AdaptResult result = adaptMesh(adaptInput, options, progress);
   if (!result.ok)
   {

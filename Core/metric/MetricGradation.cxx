@@ -104,7 +104,8 @@ private:
 } // namespace
 
 GradationResult applyGradation(std::vector<Metric>& metrics, const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 2>>& edges, double beta, int maxIterations)
+  const std::vector<std::array<int, 2>>& edges, double beta, int maxIterations,
+  ProgressObserver* progress)
 {
   checkInput(metrics, points, edges, beta);
   GradationResult result;
@@ -116,8 +117,16 @@ GradationResult applyGradation(std::vector<Metric>& metrics, const std::vector<V
     // Alternate the sweep order: a forward sweep carries a small size down a chain of
     // edges in one pass, the backward sweep does the same the other way.
     const bool forward = (iteration % 2 == 0);
+    if (progress)
+    {
+      progress->progress(1.0 - 1.0 / (1.0 + 0.25 * iteration), "gradation");
+    }
     for (std::size_t k = 0; k < ne; ++k)
     {
+      if (progress && (k & 0xffffu) == 0 && progress->shouldAbort())
+      {
+        throw AbortedError{ "gradation" };
+      }
       const std::array<int, 2>& e = edges[forward ? k : ne - 1 - k];
       changed |= sweep.relax(e[0], e[1]);
       changed |= sweep.relax(e[1], e[0]);

@@ -22,6 +22,7 @@
 /// within that tolerance: v^T M_q v >= (1 + 1e-3)^-2 v^T M_p(q) v for all v.
 #pragma once
 
+#include "common/Progress.h"
 #include "metric/Metric.h"
 
 #include <array>
@@ -45,7 +46,11 @@ constexpr double kGradationTolerance = 1e-3;
 /// pairs of point ids. Throws std::invalid_argument if beta < 1 or is not finite, if the
 /// two vectors differ in size, or if an edge refers to a point out of range.
 /// beta == 1 makes every connected component uniform (the intersection of its metrics).
+/// With `progress`, each sweep reports its share of the sweeps (stage "gradation"; the count is
+/// unknown in advance, so the share approaches 1 as they go) and the abort request is polled
+/// every 64k edges: AbortedError is thrown, the metrics then graded in part.
 GradationResult applyGradation(std::vector<Metric>& metrics, const std::vector<Vec3>& points,
-  const std::vector<std::array<int, 2>>& edges, double beta, int maxIterations = 100);
+  const std::vector<std::array<int, 2>>& edges, double beta, int maxIterations = 100,
+  ProgressObserver* progress = nullptr);
 
 } // namespace metricalign

@@ -353,6 +353,44 @@ TEST(MetricGradation, UniformFieldIsUnchanged)
   }
 }
 
+TEST(MetricGradation, ReportsItsSweepsAndStopsWhenAborted)
+{
+  // The gradation of a large input takes seconds (a 50^3 box: 5 s): it reports each sweep and
+  // honours an abort within one.
+  struct Recorder final : ProgressObserver
+  {
+    std::vector<double> fractions;
+    std::size_t abortAfterPolls = 0;
+    std::size_t polls = 0;
+    void progress(double f, const char* stage) override
+    {
+      EXPECT_STREQ(stage, "gradation");
+      fractions.push_back(f);
+    }
+    bool shouldAbort() override { return abortAfterPolls > 0 && ++polls >= abortAfterPolls; }
+  };
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 2>> edges;
+  makeGrid(9, points, edges);
+  std::vector<Metric> start(points.size(), Metric::isotropic(0.5));
+  start[0] = Metric::isotropic(0.001); // a point that grades its whole grid
+  std::vector<Metric> metrics = start;
+  Recorder watch;
+  const GradationResult r = applyGradation(metrics, points, edges, 1.3, 100, &watch);
+  ASSERT_TRUE(r.converged);
+  ASSERT_GE(r.iterations, 2);
+  ASSERT_EQ(watch.fractions.size(), static_cast<std::size_t>(r.iterations));
+  for (std::size_t k = 1; k < watch.fractions.size(); ++k)
+  {
+    EXPECT_GT(watch.fractions[k], watch.fractions[k - 1]);
+  }
+  EXPECT_LT(watch.fractions.back(), 1.0);
+  metrics = start;
+  Recorder aborting;
+  aborting.abortAfterPolls = 1;
+  EXPECT_THROW(applyGradation(metrics, points, edges, 1.3, 100, &aborting), AbortedError);
+}
+
 TEST(MetricGradation, IsotropicChainGrowsLinearly)
 {
   // Isotropic law: h(q) = h(p) + |pq| ln(beta), so h_k = h_0 + k dx ln(beta) along a chain.

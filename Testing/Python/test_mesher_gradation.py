@@ -1,7 +1,7 @@
 """Metric Aligned Mesher, Gradation: a metric that jumps 5x across one background cell is graded
 before meshing, so the output's metric grows by at most about beta per unit length along the
 output's edges and the mesh conforms to it; 0 meshes the metric as given; a beta of 1 or less
-is refused with a message."""
+is refused with a message; an abort while grading is honoured."""
 import math
 
 import numpy as np
@@ -86,6 +86,39 @@ if not any("Gradation must be above 1" in e for e in refused.errors):
 if refused.mesh.GetNumberOfCells() != 0:
     bad.append("Gradation 0.8: %d cells on the output" % refused.mesh.GetNumberOfCells())
 note("Gradation 0.8 is refused", bad)
+
+# 4. An abort while the metric is graded returns with empty outputs, and no error.
+def abort_in_gradation():
+    from paraview import simple
+    mesher = simple.MetricAlignedMesher(Input=source, Placement="Standard", Gradation=BETA)
+    algorithm = mesher.GetClientSideObject()
+    state = {"stage": None, "errors": [], "later": []}
+
+    def on_progress(obj, event):
+        stage = obj.GetProgressText() or ""
+        if state["stage"] is None and stage == "gradation":
+            state["stage"] = stage
+            obj.SetAbortExecute(1)
+        elif state["stage"] is not None:
+            state["later"].append(stage)
+
+    algorithm.AddObserver("ProgressEvent", on_progress)
+    algorithm.AddObserver("ErrorEvent", lambda o, e: state["errors"].append(e))
+    mesher.UpdatePipeline()
+    bad = ["abort in gradation: error %s" % state["errors"]] if state["errors"] else []
+    if state["stage"] is None:
+        bad.append("abort in gradation: no progress event named 'gradation'")
+    elif any(s not in ("gradation", "grading the metric") for s in state["later"]):
+        bad.append("abort in gradation: the run went on to %s" % sorted(set(state["later"])))
+    if algorithm.GetOutputDataObject(0).GetNumberOfCells() != 0:
+        bad.append("abort in gradation: %d cells on the output"
+                   % algorithm.GetOutputDataObject(0).GetNumberOfCells())
+    algorithm.SetAbortExecute(0)
+    simple.Delete(mesher)
+    return bad
+
+
+note("abort while grading", abort_in_gradation())
 
 C.report(failures, T.fail)
 print("OK")
