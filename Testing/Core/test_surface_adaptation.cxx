@@ -41,6 +41,35 @@ struct SurfaceFixture
     ctx.maxVertices = 10000000;
   }
 };
+
+/// A grid with its vertex metrics interpolated from themselves (as the CLI's passes see their
+/// input), its boundary model built.
+struct InterpolatedSurfaceFixture
+{
+  testmesh::Mesh grid;
+  std::vector<Metric> vertexMetrics;
+  BackgroundMesh background;
+  MutableTetMesh mesh;
+  BoundaryModel boundary;
+  AdaptOptions options;
+  AdaptStats stats;
+  NullProgress progress;
+  AdaptContext ctx{ mesh, boundary, background, options, stats, progress };
+
+  InterpolatedSurfaceFixture(const testmesh::Mesh& g, const std::vector<Metric>& metrics)
+    : grid(g)
+    , vertexMetrics(metrics)
+    , background(TetMesh{ grid.points, grid.tets }, vertexMetrics)
+  {
+    EXPECT_TRUE(mesh.build(grid.points, grid.tets, nullptr));
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    {
+      mesh.setMetric(static_cast<int>(v), vertexMetrics[v]);
+    }
+    boundary.build(mesh, 30.0, nullptr, nullptr);
+    ctx.maxVertices = 10000000;
+  }
+};
 } // namespace
 
 TEST(SurfaceAdaptation, PredictsThePointsOfAUniformSurface)
@@ -112,27 +141,14 @@ TEST(SurfaceAdaptation, ALayerMeetingAWallLeavesFewShortBoundaryEdges)
   {
     vertexMetrics.push_back(analytic.at(p));
   }
-  const BackgroundMesh background(TetMesh{ box.points, box.tets }, vertexMetrics);
-  MutableTetMesh mesh;
-  BoundaryModel boundary;
-  AdaptOptions options;
-  AdaptStats stats;
-  NullProgress progress;
-  AdaptContext ctx{ mesh, boundary, background, options, stats, progress };
-  ASSERT_TRUE(mesh.build(box.points, box.tets, nullptr));
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-  {
-    mesh.setMetric(static_cast<int>(v), vertexMetrics[v]);
-  }
-  boundary.build(mesh, 30.0, nullptr, nullptr);
-  ctx.maxVertices = 10000000;
-  adaptSurface(ctx);
+  InterpolatedSurfaceFixture f(box, vertexMetrics);
+  adaptSurface(f.ctx);
   std::vector<std::array<int, 2>> edges;
-  boundaryEdges(mesh, edges);
+  boundaryEdges(f.mesh, edges);
   std::size_t shortEdges = 0;
   for (const auto& e : edges)
   {
-    shortEdges += ctx.edgeLength(e[0], e[1]) < 0.5 ? 1 : 0;
+    shortEdges += f.ctx.edgeLength(e[0], e[1]) < 0.5 ? 1 : 0;
   }
   ASSERT_GT(edges.size(), 5000u);
   EXPECT_LT(static_cast<double>(shortEdges), 0.06 * static_cast<double>(edges.size()))
@@ -152,31 +168,17 @@ TEST(SurfaceAdaptation, AMetricFarFinerAcrossASlabThanItsInputEndsNearThePredict
     p = Vec3(10.0 * p[0], 10.0 * p[1], 0.01 * p[2]);
   }
   const Metric sizes = Metric::fromSizes(Vec3(1.0, 1.0, 1e-4), Mat3::Identity());
-  const std::vector<Metric> vertexMetrics(slab.points.size(), sizes);
-  const BackgroundMesh background(TetMesh{ slab.points, slab.tets }, vertexMetrics);
-  MutableTetMesh mesh;
-  BoundaryModel boundary;
-  AdaptOptions options;
-  AdaptStats stats;
-  NullProgress progress;
-  AdaptContext ctx{ mesh, boundary, background, options, stats, progress };
-  ASSERT_TRUE(mesh.build(slab.points, slab.tets, nullptr));
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-  {
-    mesh.setMetric(static_cast<int>(v), vertexMetrics[v]);
-  }
-  boundary.build(mesh, 30.0, nullptr, nullptr);
-  ctx.maxVertices = 10000000;
-  const double predicted = predictSurfaceVertexCount(mesh);
-  adaptSurface(ctx);
-  EXPECT_TRUE(stats.surfaceBudgetMessage.empty()) << stats.surfaceBudgetMessage;
+  InterpolatedSurfaceFixture f(slab, std::vector<Metric>(slab.points.size(), sizes));
+  const double predicted = predictSurfaceVertexCount(f.mesh);
+  adaptSurface(f.ctx);
+  EXPECT_TRUE(f.stats.surfaceBudgetMessage.empty()) << f.stats.surfaceBudgetMessage;
   std::vector<std::array<int, 2>> edges;
-  boundaryEdges(mesh, edges);
-  std::vector<char> onSurface(mesh.points.size(), 0);
+  boundaryEdges(f.mesh, edges);
+  std::vector<char> onSurface(f.mesh.points.size(), 0);
   std::size_t surfacePoints = 0, longEdges = 0;
   for (const auto& e : edges)
   {
-    longEdges += ctx.edgeLength(e[0], e[1]) > std::sqrt(2.0) ? 1 : 0;
+    longEdges += f.ctx.edgeLength(e[0], e[1]) > std::sqrt(2.0) ? 1 : 0;
     for (int v : e)
     {
       surfacePoints += onSurface[v] ? 0 : 1;
