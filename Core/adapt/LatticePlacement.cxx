@@ -567,28 +567,6 @@ std::size_t placeFlood(AdaptContext& ctx, const std::vector<int>& seedTets)
 
 } // namespace
 
-namespace
-{
-/// Share of the edges between two lattice nodes (`parity[v] >= 0`) longer than 10.
-double ownFarEdgeShare(AdaptContext& ctx, const std::vector<signed char>& parity)
-{
-  auto onLattice = [&](int v)
-  { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; };
-  std::vector<std::array<int, 2>> edges;
-  ctx.mesh.edges(edges);
-  std::size_t own = 0, far = 0;
-  for (const auto& e : edges)
-  {
-    if (onLattice(e[0]) && onLattice(e[1]))
-    {
-      ++own;
-      far += ctx.edgeLength(e[0], e[1]) > 10.0 ? 1 : 0;
-    }
-  }
-  return own ? static_cast<double>(far) / static_cast<double>(own) : 0.0;
-}
-} // namespace
-
 LatticeFill placeLattice(AdaptContext& ctx)
 {
   struct LatticeCavities
@@ -975,7 +953,8 @@ LatticeFill placeLattice(AdaptContext& ctx)
   {
     insertPlan(plan);
   }
-  const double far = ownFarEdgeShare(ctx, parity);
+  const double far = farEdgeShare(
+    ctx, [&](int v) { return static_cast<std::size_t>(v) < parity.size() && parity[v] >= 0; });
   if (far > kMaxOwnFarEdgeShare)
   {
     return { inserted, far };

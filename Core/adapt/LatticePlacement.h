@@ -39,6 +39,28 @@ struct LatticeFill
   double stoppedAtFarShare = 0.0;
 };
 
+/// Metric length above which an edge is a far connection: a lattice that connected leaves few.
+constexpr double kFarEdgeLength = 10.0;
+
+/// Share of the mesh's edges between two vertices for which `counted(v)` holds that are longer
+/// than kFarEdgeLength.
+template <class Counted>
+double farEdgeShare(AdaptContext& ctx, Counted counted)
+{
+  std::vector<std::array<int, 2>> edges;
+  ctx.mesh.edges(edges);
+  std::size_t total = 0, far = 0;
+  for (const auto& e : edges)
+  {
+    if (counted(e[0]) && counted(e[1]))
+    {
+      ++total;
+      far += ctx.edgeLength(e[0], e[1]) > kFarEdgeLength ? 1 : 0;
+    }
+  }
+  return total ? static_cast<double>(far) / static_cast<double>(total) : 0.0;
+}
+
 /// Share of the straight lattice's own edges (both ends lattice nodes) longer than 10 above
 /// which it stops before re-seeding. Connected lattices stay at or below 0.34% (the robustness
 /// sweep's inputs); those that failed reached 4.6% (a slab 1.3 units thick) and 11.3% (a

@@ -62,6 +62,11 @@ double meanOfInterpolatedExp(const std::array<double, 3>& y)
   }
   return sum / count;
 }
+
+/// Boundary edges are split above sqrt 2 and collapsed below 1/sqrt 2 (metric length).
+constexpr double kLongEdge = 1.4142135623730951;
+constexpr double kShortEdge = 0.7071067811865476;
+
 /// Once the splits have made this many points per predicted surface point, each further split
 /// pass follows a collapse pass. Midpoint splits refine isotropically: where the metric is much
 /// finer across the surface than along it (a 10^4:1 slab over a coarse input), splitting two
@@ -146,14 +151,12 @@ namespace
 std::size_t collapseShortBoundaryEdges(AdaptContext& ctx, std::vector<std::array<int, 2>>& edges)
 {
   MutableTetMesh& mesh = ctx.mesh;
-  const double shortEdge = 1.0 / std::sqrt(2.0);
-  const double longEdge = std::sqrt(2.0);
   boundaryEdges(mesh, edges);
   std::vector<std::pair<double, std::array<int, 2>>> todo;
   for (const auto& e : edges)
   {
     const double l = ctx.edgeLength(e[0], e[1]);
-    if (l < shortEdge)
+    if (l < kShortEdge)
     {
       todo.push_back({ l, e });
     }
@@ -168,8 +171,8 @@ std::size_t collapseShortBoundaryEdges(AdaptContext& ctx, std::vector<std::array
     {
       continue;
     }
-    if (collapseSurfaceEdge(ctx, e[0], e[1], longEdge) ||
-      collapseSurfaceEdge(ctx, e[1], e[0], longEdge))
+    if (collapseSurfaceEdge(ctx, e[0], e[1], kLongEdge) ||
+      collapseSurfaceEdge(ctx, e[1], e[0], kLongEdge))
     {
       ++done;
     }
@@ -186,7 +189,6 @@ void adaptSurface(AdaptContext& ctx)
   }
   MutableTetMesh& mesh = ctx.mesh;
   std::vector<std::array<int, 2>> edges;
-  const double longEdge = std::sqrt(2.0);
   const double predicted = predictSurfaceVertexCount(mesh);
   const std::size_t budget = mesh.points.size() +
     static_cast<std::size_t>(std::max(1000.0, ctx.options.surfaceVertexCapFactor * predicted));
@@ -204,7 +206,7 @@ void adaptSurface(AdaptContext& ctx)
     for (const auto& e : edges)
     {
       const double l = ctx.edgeLength(e[0], e[1]);
-      if (l > longEdge)
+      if (l > kLongEdge)
       {
         todo.push_back({ -l, e });
       }

@@ -26,19 +26,7 @@ bool latticeCouldNotGrow(const AdaptContext& ctx, std::size_t inserted)
 /// thick 18.6% (its fallback: 98.7% in band, min Q 0.50, in 65 s rather than 91 s).
 double farConnectionShare(AdaptContext& ctx)
 {
-  std::vector<std::array<int, 2>> edges;
-  ctx.mesh.edges(edges);
-  std::size_t counted = 0, far = 0;
-  for (const auto& e : edges)
-  {
-    if (ctx.transient(e[0]) || ctx.transient(e[1]))
-    {
-      continue;
-    }
-    ++counted;
-    far += ctx.edgeLength(e[0], e[1]) > 10.0 ? 1 : 0;
-  }
-  return counted ? static_cast<double>(far) / static_cast<double>(counted) : 0.0;
+  return farEdgeShare(ctx, [&](int v) { return !ctx.transient(v); });
 }
 constexpr double kMaxFarConnectionShare = 0.05;
 
