@@ -83,8 +83,8 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   const std::string summary = fieldString(quality->GetOutput(), metricalign::names::SummaryJson);
   const std::string stats = fieldString(adapted, metricalign::names::AdaptSummaryJson);
   std::ostringstream extra;
-  extra << "\"placement\": \"" << placement << "\",\n  \"seconds_total\": " << adaptSeconds
-        << ",\n  \"peak_rss_mb\": " << peakRssMb()
+  extra << "\"placement\": \"" << placement << "\",\n  \"gradation\": " << mesher->GetGradation()
+        << ",\n  \"seconds_total\": " << adaptSeconds << ",\n  \"peak_rss_mb\": " << peakRssMb()
         << ",\n  \"adapt\": " << (stats.empty() ? "{}" : stats);
   const std::string json = extendJson(summary, extra.str());
   std::cout << json << "\n";

@@ -120,5 +120,36 @@ def abort_in_gradation():
 
 note("abort while grading", abort_in_gradation())
 
+# 5. The command line: `adapt --gradation B` grades, says so in its JSON, and refuses B <= 1.
+def cli_gradation():
+    import json
+    import os
+    import subprocess
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    cli = os.environ.get("METRICALIGN_CLI", "metricalign")
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName("jump.vtu")
+    writer.SetInputData(source.GetClientSideObject().GetOutputDataObject(0))
+    writer.Write()
+    bad = []
+    run = subprocess.run([cli, "adapt", "jump.vtu", "-o", "graded.vtu", "--placement", "standard",
+                          "--gradation", str(BETA), "--json", "graded.json"],
+                         capture_output=True, text=True)
+    if run.returncode != 0:
+        return ["adapt --gradation: exit %d: %s" % (run.returncode, run.stderr.strip())]
+    report = json.load(open("graded.json"))
+    if report.get("gradation") != BETA:
+        bad.append("adapt --gradation: the JSON says gradation %s" % report.get("gradation"))
+    if report["edges_in_band"] < 0.97:
+        bad.append("adapt --gradation: %.2f%% in band" % (100 * report["edges_in_band"]))
+    refused = subprocess.run([cli, "adapt", "jump.vtu", "-o", "no.vtu", "--gradation", "0.5"],
+                             capture_output=True, text=True)
+    if refused.returncode != 1 or "Gradation must be above 1" not in refused.stderr:
+        bad.append("adapt --gradation 0.5: exit %d, %s" % (refused.returncode, refused.stderr.strip()))
+    return bad
+
+
+note("adapt --gradation on the command line", cli_gradation())
+
 C.report(failures, T.fail)
 print("OK")
