@@ -23,6 +23,22 @@ std::array<int, 3> faceVerts(const std::array<int, 4>& t, int i)
   }
   return f;
 }
+
+/// Face sides by key (lexicographic), then by tet. Field by field: std::array's operators
+/// compare through memcmp, and this sort took over half of a coarsening run (a 50^3 box's
+/// 117k interior points collapsed away: cleanup 10.1 -> 6.5 s).
+template <class Side>
+bool keyThenTet(const Side& a, const Side& b)
+{
+  for (int k = 0; k < 3; ++k)
+  {
+    if (a.key[k] != b.key[k])
+    {
+      return a.key[k] < b.key[k];
+    }
+  }
+  return a.tet < b.tet;
+}
 } // namespace
 
 std::array<int, 3> MutableTetMesh::faceKey(int t, int i) const
@@ -46,8 +62,8 @@ unsigned MutableTetMesh::nextStamp()
   return stamp;
 }
 
-bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::array<int, 4>>& tetsIn,
-  const std::vector<int>* tetRegion)
+bool MutableTetMesh::build(const std::vector<Vec3>& pts,
+  const std::vector<std::array<int, 4>>& tetsIn, const std::vector<int>* tetRegion)
 {
   points = pts;
   metrics.assign(points.size(), Metric());
@@ -84,9 +100,7 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
       vertexTet[tets[t][i]] = static_cast<int>(t);
     }
   }
-  std::sort(all.begin(), all.end(), [](const Side& a, const Side& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-  });
+  std::sort(all.begin(), all.end(), keyThenTet<Side>);
   bool manifold = true;
   for (std::size_t s = 0; s < all.size();)
   {
@@ -111,7 +125,8 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts, const std::vector<std::
 
 bool MutableTetMesh::checkConsistency(std::string* why) const
 {
-  auto fail = [&](const std::string& m) {
+  auto fail = [&](const std::string& m)
+  {
     if (why)
     {
       *why = m;
@@ -149,7 +164,8 @@ bool MutableTetMesh::checkConsistency(std::string* why) const
       }
       if (back < 0 || faceKey(n, back) != faceKey(t, i))
       {
-        return fail("asymmetric adjacency between tets " + std::to_string(t) + " and " + std::to_string(n));
+        return fail(
+          "asymmetric adjacency between tets " + std::to_string(t) + " and " + std::to_string(n));
       }
       if ((faceTag[t][i] >= 0) != (faceTag[n][back] >= 0))
       {
@@ -285,7 +301,8 @@ void MutableTetMesh::vertexNeighbours(int v, std::vector<int>& out)
   neighboursFromBall(v, scratchBall, out);
 }
 
-void MutableTetMesh::neighboursFromBall(int v, const std::vector<int>& b, std::vector<int>& out) const
+void MutableTetMesh::neighboursFromBall(
+  int v, const std::vector<int>& b, std::vector<int>& out) const
 {
   out.clear();
   // Deduplicated by a visit mark first, so only the distinct neighbours are sorted.
@@ -331,7 +348,8 @@ void MutableTetMesh::edges(std::vector<std::array<int, 2>>& out) const
       {
         const int a = std::min(t[i], t[j]);
         const int b = std::max(t[i], t[j]);
-        const std::uint64_t k = (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
+        const std::uint64_t k =
+          (static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b);
         if (seen.insert(k))
         {
           keys.push_back(k);
@@ -411,9 +429,7 @@ bool MutableTetMesh::matchFaces(
       sides.push_back({ sortedKey(f[0], f[1], f[2]), static_cast<int>(k), i });
     }
   }
-  std::sort(sides.begin(), sides.end(), [](const FaceSide& a, const FaceSide& b) {
-    return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-  });
+  std::sort(sides.begin(), sides.end(), keyThenTet<FaceSide>);
   for (std::size_t a = 0; a < sides.size();)
   {
     std::size_t e = a + 1;
@@ -439,8 +455,8 @@ bool MutableTetMesh::matchFaces(
   return true;
 }
 
-void MutableTetMesh::commit(
-  const std::vector<int>& removed, const std::vector<NewTet>& added, const std::vector<int>& pendingTags)
+void MutableTetMesh::commit(const std::vector<int>& removed, const std::vector<NewTet>& added,
+  const std::vector<int>& pendingTags)
 {
   ++changeClock;
   for (int t : removed)
@@ -524,7 +540,8 @@ void MutableTetMesh::renumber(const std::vector<int>& newVertexId, const std::ve
   {
     newTetId[tetOrder[i]] = static_cast<int>(i);
   }
-  auto permuteVertices = [&](auto& values) {
+  auto permuteVertices = [&](auto& values)
+  {
     std::remove_reference_t<decltype(values)> out(nv);
     for (std::size_t v = 0; v < newVertexId.size(); ++v)
     {
@@ -545,7 +562,8 @@ void MutableTetMesh::renumber(const std::vector<int>& newVertexId, const std::ve
   {
     t = newTetId[t];
   }
-  auto permuteTets = [&](auto& values) {
+  auto permuteTets = [&](auto& values)
+  {
     std::remove_reference_t<decltype(values)> out(tetOrder.size());
     for (std::size_t i = 0; i < tetOrder.size(); ++i)
     {
