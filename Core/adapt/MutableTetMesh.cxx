@@ -24,21 +24,31 @@ std::array<int, 3> faceVerts(const std::array<int, 4>& t, int i)
   return f;
 }
 
+/// Equality of two face keys, field by field (see KeyThenTet).
+bool sameKey(const std::array<int, 3>& a, const std::array<int, 3>& b)
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+
 /// Face sides by key (lexicographic), then by tet. Field by field: std::array's operators
 /// compare through memcmp, and this sort took over half of a coarsening run (a 50^3 box's
-/// 117k interior points collapsed away: cleanup 10.1 -> 6.5 s).
-template <class Side>
-bool keyThenTet(const Side& a, const Side& b)
+/// 117k interior points collapsed away: cleanup 10.1 -> 6.5 s). A function object, so that
+/// std::sort inlines it.
+struct KeyThenTet
 {
-  for (int k = 0; k < 3; ++k)
+  template <class Side>
+  bool operator()(const Side& a, const Side& b) const
   {
-    if (a.key[k] != b.key[k])
+    for (int k = 0; k < 3; ++k)
     {
-      return a.key[k] < b.key[k];
+      if (a.key[k] != b.key[k])
+      {
+        return a.key[k] < b.key[k];
+      }
     }
+    return a.tet < b.tet;
   }
-  return a.tet < b.tet;
-}
+};
 } // namespace
 
 std::array<int, 3> MutableTetMesh::faceKey(int t, int i) const
@@ -100,12 +110,12 @@ bool MutableTetMesh::build(const std::vector<Vec3>& pts,
       vertexTet[tets[t][i]] = static_cast<int>(t);
     }
   }
-  std::sort(all.begin(), all.end(), keyThenTet<Side>);
+  std::sort(all.begin(), all.end(), KeyThenTet{});
   bool manifold = true;
   for (std::size_t s = 0; s < all.size();)
   {
     std::size_t e = s + 1;
-    while (e < all.size() && all[e].key == all[s].key)
+    while (e < all.size() && sameKey(all[e].key, all[s].key))
     {
       ++e;
     }
@@ -429,11 +439,11 @@ bool MutableTetMesh::matchFaces(
       sides.push_back({ sortedKey(f[0], f[1], f[2]), static_cast<int>(k), i });
     }
   }
-  std::sort(sides.begin(), sides.end(), keyThenTet<FaceSide>);
+  std::sort(sides.begin(), sides.end(), KeyThenTet{});
   for (std::size_t a = 0; a < sides.size();)
   {
     std::size_t e = a + 1;
-    while (e < sides.size() && sides[e].key == sides[a].key)
+    while (e < sides.size() && sameKey(sides[e].key, sides[a].key))
     {
       ++e;
     }
@@ -496,7 +506,7 @@ void MutableTetMesh::commit(const std::vector<int>& removed, const std::vector<N
   for (std::size_t a = 0; a < sides.size();)
   {
     std::size_t e = a + 1;
-    while (e < sides.size() && sides[e].key == sides[a].key)
+    while (e < sides.size() && sameKey(sides[e].key, sides[a].key))
     {
       ++e;
     }
