@@ -62,11 +62,12 @@ double farEdgeShare(AdaptContext& ctx, Counted counted)
 }
 
 /// Share of the straight lattice's own edges (both ends lattice nodes) longer than 10 above
-/// which it stops before re-seeding. Connected lattices stay at or below 0.34% (the robustness
-/// sweep's inputs); those that failed reached 4.6% (a slab 1.3 units thick) and 11.3% (a
-/// 10^4:1 layer graded over 60 steps), and their re-seeding took 8-16 s of a run whose
-/// lattice was then undone.
-constexpr double kMaxOwnFarEdgeShare = 0.02;
+/// which it stops before re-seeding. On the robustness sweep's inputs connected lattices stay
+/// at or below 0.34%, but one that connected after its re-seeding reached 3.6% before it (the
+/// cube-linear box with its coarse points removed in another order), and a failing slab 1.3
+/// units thick only 4.6%: the early stop is kept for the clear failures, such as a 10^4:1
+/// layer graded over 60 steps (11.3%, whose re-seeding took 16 s of a lattice then undone).
+constexpr double kMaxOwnFarEdgeShare = 0.08;
 
 LatticeFill placeLattice(AdaptContext& ctx);
 
