@@ -7,7 +7,6 @@
 #include "adapt/MeshAdapter.h"
 #include "mesh/BackgroundMesh.h"
 #include "mesh/CoincidentPoints.h"
-#include "mesh/MeshEdges.h"
 #include "metric/MetricGradation.h"
 #include "metric/MetricInterpolation.h"
 #include "quality/MeshQuality.h"
@@ -266,9 +265,8 @@ int vtkMetricAlignedMesher::RequestData(
     GradationResult graded;
     try
     {
-      graded = applyGradation(metrics, cells.mesh.points,
-        extractEdges(cells.mesh.tets, cells.mesh.points.size()).edges, this->Gradation, 100,
-        &gradationProgress);
+      graded = applyGradationOnTets(
+        metrics, cells.mesh.points, cells.mesh.tets, this->Gradation, &gradationProgress);
     }
     catch (const AbortedError&)
     {

@@ -1,5 +1,6 @@
 #include "metric/MetricGradation.h"
 
+#include "mesh/MeshEdges.h"
 #include "metric/MetricIntersection.h"
 
 #include <cmath>
@@ -140,6 +141,13 @@ GradationResult applyGradation(std::vector<Metric>& metrics, const std::vector<V
   }
   result.modifiedPoints = sweep.modifiedCount();
   return result;
+}
+
+GradationResult applyGradationOnTets(std::vector<Metric>& metrics, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 4>>& tets, double beta, ProgressObserver* progress)
+{
+  return applyGradation(
+    metrics, points, extractEdges(tets, points.size()).edges, beta, 100, progress);
 }
 
 } // namespace metricalign

@@ -53,4 +53,8 @@ GradationResult applyGradation(std::vector<Metric>& metrics, const std::vector<V
   const std::vector<std::array<int, 2>>& edges, double beta, int maxIterations = 100,
   ProgressObserver* progress = nullptr);
 
+/// applyGradation over the edges of a tetrahedral mesh (`tets` index `points`).
+GradationResult applyGradationOnTets(std::vector<Metric>& metrics, const std::vector<Vec3>& points,
+  const std::vector<std::array<int, 4>>& tets, double beta, ProgressObserver* progress = nullptr);
+
 } // namespace metricalign
