@@ -9,20 +9,19 @@ namespace metricalign
 
 namespace
 {
-/// v^T M v from the six components (VTK order XX, YY, ZZ, XY, YZ, XZ), as Metric::lengthSquared.
-inline double lengthSq(const Metric& M, double x, double y, double z)
+/// Normalised metric volume V sqrt(det M) / V_eq and (1/6) sum of squared metric edge lengths
+/// in one vertex metric M: Q^3 = vm^2 / s6^3.
+struct MeanRatioTerms
 {
-  return M[0] * x * x + M[1] * y * y + M[2] * z * z +
-    2.0 * (M[3] * x * y + M[4] * y * z + M[5] * x * z);
-}
-} // namespace
+  double vm = 0.0;
+  double s6 = 0.0;
+  double cubed() const { return vm * vm / (s6 * s6 * s6); }
+};
 
-namespace
-{
-/// Normalised metric volume V sqrt(det M_max) / V_eq and (1/6) sum of squared metric edge
-/// lengths; {0, 0} when the tet is not certainly positive or flat.
-std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p,
-  const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet)
+/// The terms in M_max, or in the worst of the metrics tied with it (kTiedSqrtDetRatio) when
+/// `tied`; {0, 0} when the tet is not certainly positive or flat.
+MeanRatioTerms meanRatioTerms(const std::array<const Vec3*, 4>& p,
+  const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet, bool tied = true)
 {
   // One pass over the six edge vectors: the certified sign (isSoundTet's orient3dSign with
   // a = p0), the flatness test and the metric lengths share them (the quality is evaluated
@@ -40,20 +39,30 @@ std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p,
     std::abs(bz) * (std::abs(cxdy) + std::abs(cydx));
   if (!(det > orient3dErrorBound(permanent)))
   {
-    return { { 0.0, 0.0 } };
+    return {};
   }
   const double ex[6] = { bx, cx, dx, cx - bx, dx - bx, dx - cx };
   const double ey[6] = { by, cy, dy, cy - by, dy - by, dy - cy };
   const double ez[6] = { bz, cz, dz, cz - bz, dz - bz, dz - cz };
+  // sum_e e^T M e = sum_jk M_jk S_jk with S = sum_e e e^T: six products per metric once S is
+  // known, so scoring a tet in all four vertex metrics costs what one did edge by edge.
   double l2 = 0.0;
+  double sxx = 0.0, syy = 0.0, szz = 0.0, sxy = 0.0, syz = 0.0, sxz = 0.0;
   for (int e = 0; e < 6; ++e)
   {
-    l2 = std::max(l2, ex[e] * ex[e] + ey[e] * ey[e] + ez[e] * ez[e]);
+    const double xx = ex[e] * ex[e], yy = ey[e] * ey[e], zz = ez[e] * ez[e];
+    l2 = std::max(l2, xx + yy + zz);
+    sxx += xx;
+    syy += yy;
+    szz += zz;
+    sxy += ex[e] * ey[e];
+    syz += ey[e] * ez[e];
+    sxz += ex[e] * ez[e];
   }
   const double vol = det / 6.0;
   if (!(vol >= kFlatTetRatio * l2 * std::sqrt(l2)))
   {
-    return { { 0.0, 0.0 } };
+    return {};
   }
   int best = 0;
   for (int i = 1; i < 4; ++i)
@@ -63,39 +72,58 @@ std::array<double, 2> meanRatioTerms(const std::array<const Vec3*, 4>& p,
       best = i;
     }
   }
-  const Metric& M = *m[best];
-  double sum = 0.0;
-  for (int e = 0; e < 6; ++e)
-  {
-    sum += lengthSq(M, ex[e], ey[e], ez[e]);
-  }
   constexpr double veq = 0.11785113019775792;
-  return { { vol * sqrtDet[best] / veq, sum / 6.0 } };
+  auto termsIn = [&](int k)
+  {
+    const Metric& M = *m[k];
+    const double sum =
+      M[0] * sxx + M[1] * syy + M[2] * szz + 2.0 * (M[3] * sxy + M[4] * syz + M[5] * sxz);
+    return MeanRatioTerms{ vol * sqrtDet[k] / veq, sum / 6.0 };
+  };
+  MeanRatioTerms worst = termsIn(best);
+  if (!tied)
+  {
+    return worst;
+  }
+  double worstCubed = worst.cubed();
+  for (int i = 0; i < 4; ++i)
+  {
+    if (i != best && sqrtDet[i] >= kTiedSqrtDetRatio * sqrtDet[best])
+    {
+      const MeanRatioTerms t = termsIn(i);
+      if (t.cubed() < worstCubed)
+      {
+        worst = t;
+        worstCubed = t.cubed();
+      }
+    }
+  }
+  return worst;
 }
 } // namespace
 
 double AdaptContext::quality(const std::array<const Vec3*, 4>& p,
   const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet)
 {
-  const auto [vm, s6] = meanRatioTerms(p, m, sqrtDet);
-  if (!(vm > 0.0) || !(s6 > 0.0))
+  const MeanRatioTerms t = meanRatioTerms(p, m, sqrtDet);
+  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
   {
     return 0.0;
   }
-  return std::cbrt(vm * vm) / s6;
+  return std::cbrt(t.vm * t.vm) / t.s6;
 }
 
 double AdaptContext::qualityCubed(const std::array<int, 4>& v) const
 {
-  const auto [vm, s6] = meanRatioTerms(
+  const MeanRatioTerms t = meanRatioTerms(
     { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
     { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
     { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
-  if (!(vm > 0.0) || !(s6 > 0.0))
+  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
   {
     return 0.0;
   }
-  return vm * vm / (s6 * s6 * s6);
+  return t.cubed();
 }
 
 double AdaptContext::quality(const std::array<int, 4>& v) const
@@ -104,6 +132,19 @@ double AdaptContext::quality(const std::array<int, 4>& v) const
     { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
     { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
     { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
+}
+
+double AdaptContext::ugawgQuality(const std::array<int, 4>& v) const
+{
+  const MeanRatioTerms t = meanRatioTerms(
+    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
+    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
+    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } }, false);
+  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
+  {
+    return 0.0;
+  }
+  return std::cbrt(t.vm * t.vm) / t.s6;
 }
 
 double AdaptContext::quality(
@@ -134,12 +175,12 @@ double AdaptContext::qualityCubed(
       dd[i] = mesh.sqrtDet[v[i]];
     }
   }
-  const auto [vm, s6] = meanRatioTerms(pp, mm, dd);
-  if (!(vm > 0.0) || !(s6 > 0.0))
+  const MeanRatioTerms t = meanRatioTerms(pp, mm, dd);
+  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
   {
     return 0.0;
   }
-  return vm * vm / (s6 * s6 * s6);
+  return t.cubed();
 }
 
 double AdaptContext::edgeLength(int a, int b) const

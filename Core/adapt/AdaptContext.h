@@ -2,10 +2,13 @@
 /// \brief Shared state of one adaptation run (mesh, boundary, metric field, options, stats)
 /// and the local measures every operator uses.
 ///
-/// Local quality is the UGAWG mean ratio (the measure the output is judged by):
+/// The output is judged by the UGAWG mean ratio:
 ///   Q = (V sqrt(det M_max) / V_eq)^(2/3) / ((1/6) sum_e v_e^T M_max v_e),
 /// M_max the vertex metric of largest determinant, V_eq = 1/(6 sqrt 2); 0 when the tet is not
-/// certainly positive (robust orientation). Edge length is the UGAWG formula.
+/// certainly positive (robust orientation). The operators score a tet by the worst of that
+/// ratio over the metrics of its vertices whose sqrt(det) is within kTiedSqrtDetRatio of the
+/// largest (see there); the run's summary reports the UGAWG value itself (ugawgQuality).
+/// Edge length is the UGAWG formula.
 #pragma once
 
 #include "adapt/AdaptOptions.h"
@@ -19,6 +22,21 @@
 
 namespace metricalign
 {
+
+/// Vertices whose sqrt(det M) is at least this share of a tet's largest count as tied for
+/// the UGAWG choice of metric, and the operators score the tet in the worst of their metrics.
+/// The UGAWG value jumps where that choice flips: in an anisotropic layer whose frame turns
+/// (polar-1 at r = 0.5, 100:1, the frames of a tet's vertices some 3 degrees apart) tets
+/// scored 0.5-0.67 in the metric the mesher interpolated measured 0.09-0.13 once the analytic
+/// metric, a few percent away, chose another vertex. Polar-1 h0=0.001 through the CLI, fifth
+/// pass: standard 96.4 -> 98.1% in band, min Q 0.081 -> 0.153, mean 0.698 -> 0.686;
+/// orthogonal 88.4 -> 90.9%, min Q 0.052 -> 0.275, lengths 0.250-2.624 -> 0.404-2.118;
+/// cube-linear unchanged within its pass-to-pass spread. The price, where the metric turns
+/// everywhere (the Hessian metric on the twisted box, scored in its own metric): UGAWG mean
+/// 0.829 -> 0.818, min 0.233 -> 0.095, while the tets below 0.4 by this score fell 752 -> 313.
+/// A window of 0.9 left the fifth passes less stable (orthogonal min Q 0.25 then 0.11); the
+/// metric errors of an interpolated field reach 10-17% in size, about 30% in sqrt(det).
+constexpr double kTiedSqrtDetRatio = 0.7;
 
 class AdaptContext
 {
@@ -157,8 +175,11 @@ public:
     }
     return q;
   }
-  /// Mean ratio of the tet with vertex ids v (0 if not certainly positive).
+  /// The operators' score of the tet with vertex ids v (file comment; 0 if not certainly
+  /// positive).
   double quality(const std::array<int, 4>& v) const;
+  /// The UGAWG mean ratio of the tet with vertex ids v (the largest determinant's metric only).
+  double ugawgQuality(const std::array<int, 4>& v) const;
   /// Q^3 (no cube root): a monotone surrogate where only comparisons matter.
   double qualityCubed(const std::array<int, 4>& v) const;
   /// Same, with vertex `moved` at position p with metric m (for trial moves).

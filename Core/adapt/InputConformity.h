@@ -16,8 +16,10 @@ namespace metricalign
 struct InputConformity
 {
   double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2]
-  double minQuality = 0.0;  ///< worst mean ratio
-  double aligned = -1.0;    ///< share of edges within 10 deg of a principal axis (-1: not measured)
+  /// Worst tet by the operators' score (AdaptContext::quality): what the optimiser can mend.
+  double minQuality = 0.0;
+  double aligned = -1.0; ///< share of edges within 10 deg of a principal axis (-1: not measured)
+  double minUgawgQuality = 0.0; ///< worst UGAWG mean ratio, as the quality report measures it
 };
 
 /// Conformity thresholds of InputPoints::Auto.

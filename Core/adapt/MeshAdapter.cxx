@@ -160,7 +160,7 @@ void summarise(AdaptContext& ctx)
     {
       continue;
     }
-    const double q = ctx.tetQuality(t);
+    const double q = ctx.ugawgQuality(mesh.tets[t]); // as the quality report measures it
     qsum += q;
     ++nt;
     if (q < qmin)
@@ -309,7 +309,7 @@ bool decideInputPoints(AdaptContext& ctx)
   const bool orthogonal = options.placement == PointPlacement::Orthogonal;
   const InputConformity c = measureInputConformity(ctx, orthogonal);
   stats.inputEdgesInBand = c.edgesInBand;
-  stats.inputMinQuality = c.minQuality;
+  stats.inputMinQuality = c.minUgawgQuality;
   stats.inputAligned = c.aligned;
   stats.inputPointsKept = options.inputPoints == InputPoints::Keep ||
     (options.inputPoints == InputPoints::Auto && conformsEnough(c, orthogonal));
