@@ -149,7 +149,9 @@
           cycle the edges still outside [0.4, 2.5] are split, swapped away, lengthened or
           collapsed (new tets kept above quality 0.1). After the last stage,
           the vertices of tets below quality 0.4 move where the worst tet of their ball is better
-          (a pattern search; edges stay within the placement's length target). Throughout, a tet
+          (a pattern search; edges stay within the placement's length target; for Standard and
+          Aligned, those of tets below 0.3 first move with edges kept within [0.5, 2], trading
+          the band for the worst tets). Throughout, a tet
           is scored by its worst mean ratio in the metrics of those of its vertices whose
           sqrt(det) is at least 0.7 of the largest (the UGAWG value, which the summary reports,
           takes the largest alone and jumps where two vertices nearly tie). When a target is not

@@ -111,6 +111,13 @@ constexpr double kLastResortFloorQuality = 0.1;
 /// unchanged in 4 and fell in one second pass (from a different first-pass output); 0.3
 /// raised fewer.
 constexpr double kRepairBelowQuality = 0.4;
+/// Tets below this quality after the last stage of a standard or aligned mesh may trade the
+/// band for quality: their vertices first move with every edge kept within
+/// kRelaxedRepairLengths, not the band (a solver fails on its worst tet, not on an edge of
+/// 0.6). Polar-1 h0=0.001 standard, fifth CLI pass: min Q 0.153 -> 0.252, band 98.1 -> 97.2%;
+/// below 0.35 instead: 0.262 and 95.8%. A lattice's repair has its own [0.4, 2.5] already.
+constexpr double kRelaxedRepairBelowQuality = 0.3;
+constexpr EdgeLengthLimits kRelaxedRepairLengths{ 0.5, 2.0 };
 /// A metric size above this multiple of the domain's bounding-box diagonal cannot be met by
 /// any tet of the domain; the summary says so (a robustness sweep's hx = hy = 20 in a unit box
 /// gave Q 3e-8 with no word of why).
@@ -453,20 +460,27 @@ void optimise(AdaptContext& ctx, bool keptInput)
 
 /// The worst-tet repair after the last stage (WorstTetRepair.h), then the swaps around the
 /// moved vertices. Its moves keep every edge within the placement's own length target: the
-/// band for standard meshes (allowing the lattice's [0.5, 2] there cost 1-1.6% of the band on
-/// polar-1 and the twist coarsening), [0.4, 2.5] for a lattice.
+/// band for standard meshes (allowing the lattice's [0.5, 2] there for every tet below 0.4
+/// cost 1-1.6% of the band on polar-1 and the twist coarsening), [0.4, 2.5] for a lattice;
+/// only the tets of a standard mesh below kRelaxedRepairBelowQuality first get [0.5, 2].
 void repairWorstTetsLast(AdaptContext& ctx)
 {
   const OptimizationBands bands = optimizationBandsFor(ctx.stats, ctx.options);
   const EdgeLengthLimits limits = meshIsLattice(ctx.stats, ctx.options)
     ? kLatticeLengths
     : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
+  std::size_t moved = 0;
   if (meshIsLattice(ctx.stats, ctx.options))
   {
     removeEdgesLongerThan(ctx, kLatticeLengths, kLastResortFloorQuality);
     removeEdgesShorterThan(ctx, kLatticeLengths, kLastResortFloorQuality);
   }
-  if (repairWorstTets(ctx, kRepairBelowQuality, limits) > 0)
+  else
+  {
+    moved += repairWorstTets(ctx, kRelaxedRepairBelowQuality, kRelaxedRepairLengths);
+  }
+  moved += repairWorstTets(ctx, kRepairBelowQuality, limits);
+  if (moved > 0)
   {
     // A lattice's swaps keep its hard range: unbounded, they undid the last-resort splits
     // (polar-1 orthogonal pass 1: longest edge 2.49 -> 3.17).

@@ -743,3 +743,22 @@ TEST(WallTraces, TheNearestPatchPointMovesOntoTheTraceWithItsWeight)
   ray.tet = locatePoint(frozen.mesh, ray.from, 0);
   EXPECT_EQ(snapSurfaceToWallTraces(frozen.ctx, { ray }, 1.0), 0u);
 }
+
+TEST(WorstTetRepair, WiderLengthLimitsLetTheWorstTetRiseFurther)
+{
+  // The last stage's relaxed repair (MeshAdapter.cxx, kRelaxedRepairLengths [0.5, 2]) relies
+  // on this: kept to the band, a flattened tet's vertex cannot go as far as it needs.
+  double raised[2] = { 0.0, 0.0 };
+  const EdgeLengthLimits limits[2] = { { 0.7071067811865476, 1.4142135623730951 }, { 0.5, 2.0 } };
+  for (int k = 0; k < 2; ++k)
+  {
+    BoxFixture f;
+    const int v = f.interiorEdge()[0];
+    ASSERT_LT(flattenOneTetOf(f, v), 0.02);
+    repairWorstTets(f.ctx, 0.4, limits[k]);
+    raised[k] = worstQuality(f);
+    f.expectValid();
+  }
+  // Measured: 0.656 kept to the band, 0.743 within [0.5, 2].
+  EXPECT_GT(raised[1], raised[0] + 0.05) << "band " << raised[0] << ", [0.5, 2] " << raised[1];
+}
