@@ -15,7 +15,9 @@ struct MeanRatioTerms
 {
   double vm = 0.0;
   double s6 = 0.0;
-  double cubed() const { return vm * vm / (s6 * s6 * s6); }
+  bool sound() const { return vm > 0.0 && s6 > 0.0; }
+  double cubed() const { return sound() ? vm * vm / (s6 * s6 * s6) : 0.0; }
+  double meanRatio() const { return sound() ? std::cbrt(vm * vm) / s6 : 0.0; }
 };
 
 /// The terms in M_max, or in the worst of the metrics tied with it (kTiedSqrtDetRatio) when
@@ -100,51 +102,36 @@ MeanRatioTerms meanRatioTerms(const std::array<const Vec3*, 4>& p,
   }
   return worst;
 }
+
+/// The terms of the mesh's tet with vertex ids v.
+MeanRatioTerms tetTerms(const MutableTetMesh& mesh, const std::array<int, 4>& v, bool tied)
+{
+  return meanRatioTerms(
+    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
+    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
+    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } }, tied);
+}
 } // namespace
 
 double AdaptContext::quality(const std::array<const Vec3*, 4>& p,
   const std::array<const Metric*, 4>& m, const std::array<double, 4>& sqrtDet)
 {
-  const MeanRatioTerms t = meanRatioTerms(p, m, sqrtDet);
-  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
-  {
-    return 0.0;
-  }
-  return std::cbrt(t.vm * t.vm) / t.s6;
+  return meanRatioTerms(p, m, sqrtDet).meanRatio();
 }
 
 double AdaptContext::qualityCubed(const std::array<int, 4>& v) const
 {
-  const MeanRatioTerms t = meanRatioTerms(
-    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
-    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
-    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
-  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
-  {
-    return 0.0;
-  }
-  return t.cubed();
+  return tetTerms(mesh, v, true).cubed();
 }
 
 double AdaptContext::quality(const std::array<int, 4>& v) const
 {
-  return quality(
-    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
-    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
-    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } });
+  return tetTerms(mesh, v, true).meanRatio();
 }
 
 double AdaptContext::ugawgQuality(const std::array<int, 4>& v) const
 {
-  const MeanRatioTerms t = meanRatioTerms(
-    { { &mesh.points[v[0]], &mesh.points[v[1]], &mesh.points[v[2]], &mesh.points[v[3]] } },
-    { { &mesh.metrics[v[0]], &mesh.metrics[v[1]], &mesh.metrics[v[2]], &mesh.metrics[v[3]] } },
-    { { mesh.sqrtDet[v[0]], mesh.sqrtDet[v[1]], mesh.sqrtDet[v[2]], mesh.sqrtDet[v[3]] } }, false);
-  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
-  {
-    return 0.0;
-  }
-  return std::cbrt(t.vm * t.vm) / t.s6;
+  return tetTerms(mesh, v, false).meanRatio();
 }
 
 double AdaptContext::quality(
@@ -175,12 +162,7 @@ double AdaptContext::qualityCubed(
       dd[i] = mesh.sqrtDet[v[i]];
     }
   }
-  const MeanRatioTerms t = meanRatioTerms(pp, mm, dd);
-  if (!(t.vm > 0.0) || !(t.s6 > 0.0))
-  {
-    return 0.0;
-  }
-  return t.cubed();
+  return meanRatioTerms(pp, mm, dd).cubed();
 }
 
 double AdaptContext::edgeLength(int a, int b) const
