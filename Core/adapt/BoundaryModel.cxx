@@ -292,12 +292,13 @@ void BoundaryModel::build(MutableTetMesh& mesh, double featureAngleDeg,
       corners.push_back(static_cast<int>(v));
     }
   }
-  buildGrid();
+  buildSearchTrees();
 }
 
 void BoundaryModel::renumberVertices(const std::vector<int>& newVertexId)
 {
-  auto renumberEdges = [&](std::unordered_set<std::uint64_t>& edges) {
+  auto renumberEdges = [&](std::unordered_set<std::uint64_t>& edges)
+  {
     std::unordered_set<std::uint64_t> out;
     out.reserve(edges.size());
     for (std::uint64_t key : edges)
@@ -324,9 +325,8 @@ void BoundaryModel::renumberVertices(const std::vector<int>& newVertexId)
   corners.swap(kept);
 }
 
-void BoundaryModel::buildGrid()
+void BoundaryModel::buildSearchTrees()
 {
-  const std::size_t n = tris.size() + segs.size();
   lo = Vec3::Constant(std::numeric_limits<double>::max());
   hi = -lo;
   for (const auto& t : tris)
@@ -341,131 +341,89 @@ void BoundaryModel::buildGrid()
   {
     lo = hi = Vec3::Zero();
   }
-  const Vec3 ext = (hi - lo).cwiseMax(Vec3::Constant(1e-12));
-  const double vol = ext[0] * ext[1] * ext[2];
-  cell = std::cbrt(vol / std::max<double>(1.0, static_cast<double>(n)));
-  cell = std::max(cell, ext.maxCoeff() / 256.0);
-  for (int k = 0; k < 3; ++k)
+  patchTags = triTag;
+  std::sort(patchTags.begin(), patchTags.end());
+  patchTags.erase(std::unique(patchTags.begin(), patchTags.end()), patchTags.end());
+  patchTriangles.assign(patchTags.size(), {});
+  for (std::size_t i = 0; i < tris.size(); ++i)
   {
-    dims[k] = std::max(1, std::min(256, static_cast<int>(std::ceil(ext[k] / cell))));
+    patchTriangles[patchIndex(triTag[i])].push_back(static_cast<int>(i));
   }
-  const std::size_t ncell = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-  cellStart.assign(ncell + 1, 0);
-  auto cellRange = [&](const Vec3& a, const Vec3& b, std::array<int, 3>& c0, std::array<int, 3>& c1) {
-    for (int k = 0; k < 3; ++k)
-    {
-      c0[k] = std::clamp(static_cast<int>(std::floor((a[k] - lo[k]) / cell)), 0, dims[k] - 1);
-      c1[k] = std::clamp(static_cast<int>(std::floor((b[k] - lo[k]) / cell)), 0, dims[k] - 1);
-    }
-  };
-  auto forPrim = [&](auto&& fn) {
-    for (std::size_t i = 0; i < n; ++i)
-    {
-      Vec3 a, b;
-      if (i < tris.size())
-      {
-        a = tris[i][0].cwiseMin(tris[i][1]).cwiseMin(tris[i][2]);
-        b = tris[i][0].cwiseMax(tris[i][1]).cwiseMax(tris[i][2]);
-      }
-      else
-      {
-        const auto& s = segs[i - tris.size()];
-        a = s[0].cwiseMin(s[1]);
-        b = s[0].cwiseMax(s[1]);
-      }
-      std::array<int, 3> c0{}, c1{};
-      cellRange(a, b, c0, c1);
-      for (int z = c0[2]; z <= c1[2]; ++z)
-        for (int y = c0[1]; y <= c1[1]; ++y)
-          for (int x = c0[0]; x <= c1[0]; ++x)
-            fn(static_cast<std::size_t>(x + dims[0] * (y + dims[1] * z)), static_cast<int>(i));
-    }
-  };
-  forPrim([&](std::size_t c, int) { ++cellStart[c + 1]; });
-  for (std::size_t c = 0; c < ncell; ++c)
+  patchTrees.clear();
+  for (const std::vector<int>& ids : patchTriangles)
   {
-    cellStart[c + 1] += cellStart[c];
+    std::vector<Box3> boxes;
+    boxes.reserve(ids.size());
+    for (int i : ids)
+    {
+      Box3 box(tris[i][0]);
+      box.extend(tris[i][1]);
+      box.extend(tris[i][2]);
+      boxes.push_back(box);
+    }
+    patchTrees.emplace_back(boxes);
   }
-  cellItems.assign(static_cast<std::size_t>(cellStart[ncell]), 0);
-  std::vector<int> fill(cellStart.begin(), cellStart.end() - 1);
-  forPrim([&](std::size_t c, int i) { cellItems[fill[c]++] = i; });
+  std::vector<Box3> segBoxes;
+  segBoxes.reserve(segs.size());
+  for (const auto& s : segs)
+  {
+    Box3 box(s[0]);
+    box.extend(s[1]);
+    segBoxes.push_back(box);
+  }
+  ridgeTree = BoxTree(segBoxes);
 }
 
-template <class Dist>
-Vec3 BoundaryModel::nearest(const Vec3& p, bool segments, Dist dist) const
+std::size_t BoundaryModel::patchIndex(int tag) const
 {
-  std::array<int, 3> c{};
-  for (int k = 0; k < 3; ++k)
-  {
-    c[k] = std::clamp(static_cast<int>(std::floor((p[k] - lo[k]) / cell)), 0, dims[k] - 1);
-  }
-  double best = std::numeric_limits<double>::max();
-  Vec3 bestPoint = p;
-  const int maxRing = std::max(dims[0], std::max(dims[1], dims[2]));
-  for (int ring = 0; ring <= maxRing; ++ring)
-  {
-    for (int z = c[2] - ring; z <= c[2] + ring; ++z)
-      for (int y = c[1] - ring; y <= c[1] + ring; ++y)
-        for (int x = c[0] - ring; x <= c[0] + ring; ++x)
-        {
-          if (x < 0 || y < 0 || z < 0 || x >= dims[0] || y >= dims[1] || z >= dims[2])
-          {
-            continue;
-          }
-          if (std::max({ std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2]) }) != ring)
-          {
-            continue;
-          }
-          const std::size_t id = static_cast<std::size_t>(x + dims[0] * (y + dims[1] * z));
-          for (int k = cellStart[id]; k < cellStart[id + 1]; ++k)
-          {
-            const int item = cellItems[k];
-            const bool isSeg = item >= static_cast<int>(tris.size());
-            if (isSeg != segments)
-            {
-              continue;
-            }
-            Vec3 q;
-            if (dist(item, q))
-            {
-              const double d = (q - p).squaredNorm();
-              if (d < best)
-              {
-                best = d;
-                bestPoint = q;
-              }
-            }
-          }
-        }
-    // Everything within `ring` cells of p's cell has been seen.
-    if (best < std::numeric_limits<double>::max() && std::sqrt(best) <= ring * cell)
-    {
-      break;
-    }
-  }
-  return bestPoint;
+  const auto it = std::lower_bound(patchTags.begin(), patchTags.end(), tag);
+  return it != patchTags.end() && *it == tag ? static_cast<std::size_t>(it - patchTags.begin())
+                                             : patchTags.size();
 }
 
 Vec3 BoundaryModel::projectToSurface(const Vec3& p, int tag) const
 {
-  return nearest(p, false, [&](int item, Vec3& q) {
-    if (triTag[item] != tag)
+  const std::size_t k = patchIndex(tag);
+  if (k == patchTags.size())
+  {
+    return p;
+  }
+  const std::vector<int>& ids = patchTriangles[k];
+  Vec3 best = p;
+  double best2 = std::numeric_limits<double>::infinity();
+  patchTrees[k].nearest(p,
+    [&](int item)
     {
-      return false;
-    }
-    q = closestPointOnTriangle(p, tris[item][0], tris[item][1], tris[item][2]);
-    return true;
-  });
+      const auto& t = tris[ids[item]];
+      const Vec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
+      const double d2 = (q - p).squaredNorm();
+      if (d2 < best2)
+      {
+        best2 = d2;
+        best = q;
+      }
+      return d2;
+    });
+  return best;
 }
 
 Vec3 BoundaryModel::projectToRidge(const Vec3& p) const
 {
-  const int offset = static_cast<int>(tris.size());
-  return nearest(p, true, [&](int item, Vec3& q) {
-    const auto& s = segs[item - offset];
-    q = closestPointOnSegment(p, s[0], s[1]);
-    return true;
-  });
+  Vec3 best = p;
+  double best2 = std::numeric_limits<double>::infinity();
+  ridgeTree.nearest(p,
+    [&](int item)
+    {
+      const Vec3 q = closestPointOnSegment(p, segs[item][0], segs[item][1]);
+      const double d2 = (q - p).squaredNorm();
+      if (d2 < best2)
+      {
+        best2 = d2;
+        best = q;
+      }
+      return d2;
+    });
+  return best;
 }
 
 } // namespace metricalign

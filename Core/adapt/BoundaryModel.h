@@ -6,12 +6,14 @@
 /// feature angle, edges between faces of different tags, and edges with other than two
 /// boundary faces (non-manifold edges, interface junctions). Corners: vertices with a number
 /// of ridge edges other than 0 or 2, where two ridge edges are not collinear (any turn beyond
-/// round-off), and boundary vertices whose tets form several fans (non-manifold vertices). Tags: the input boundary-face tags when given, else the connected components of the
-/// boundary separated by ridges. Projection returns the nearest point of the input surface of
-/// one tag, or of the input ridge polylines, through a uniform grid of primitives.
+/// round-off), and boundary vertices whose tets form several fans (non-manifold vertices). Tags:
+/// the input boundary-face tags when given, else the connected components of the boundary separated
+/// by ridges. Projection returns the nearest point of the input surface of one tag, or of the input
+/// ridge polylines, through bounding-box trees of the primitives.
 #pragma once
 
 #include "adapt/MutableTetMesh.h"
+#include "mesh/BoxTree.h"
 
 #include <cstdint>
 #include <unordered_set>
@@ -30,7 +32,8 @@ inline std::uint64_t edgeKey(int a, int b)
   {
     std::swap(a, b);
   }
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+    static_cast<std::uint32_t>(b);
 }
 
 class BoundaryModel
@@ -38,8 +41,8 @@ class BoundaryModel
 public:
   /// Classifies the boundary of `mesh` (sets mesh.faceTag and mesh.kind). `faces`/`tags`
   /// (optional) are input tags of boundary faces by vertex ids.
-  void build(MutableTetMesh& mesh, double featureAngleDeg, const std::vector<std::array<int, 3>>* faces,
-    const std::vector<int>* tags);
+  void build(MutableTetMesh& mesh, double featureAngleDeg,
+    const std::vector<std::array<int, 3>>* faces, const std::vector<int>* tags);
 
   /// Nearest point of the input surface carrying `tag`.
   Vec3 projectToSurface(const Vec3& p, int tag) const;
@@ -76,16 +79,18 @@ private:
   std::unordered_set<std::uint64_t> nonManifoldEdges;
   std::vector<int> corners;
 
-  // Uniform grid of primitives (triangles then segments, segment ids offset by tris.size()).
+  // Search trees: one per tag over its triangles (patchTriangles[k] maps tree items to
+  // triangle ids), one over the ridge segments. Polar-1's layer packs hundreds of thin
+  // triangles into a cell of a uniform grid sized for the mean density.
   Vec3 lo{ 0, 0, 0 };
   Vec3 hi{ 0, 0, 0 };
-  double cell = 1.0;
-  std::array<int, 3> dims{ { 1, 1, 1 } };
-  std::vector<int> cellStart;
-  std::vector<int> cellItems;
-  void buildGrid();
-  template <class Dist>
-  Vec3 nearest(const Vec3& p, bool segments, Dist dist) const;
+  std::vector<int> patchTags; ///< sorted
+  std::vector<std::vector<int>> patchTriangles;
+  std::vector<BoxTree> patchTrees;
+  BoxTree ridgeTree;
+  void buildSearchTrees();
+  /// Index of `tag` in patchTags, patchTags.size() if absent.
+  std::size_t patchIndex(int tag) const;
 };
 
 /// Closest point to p on triangle (a, b, c).

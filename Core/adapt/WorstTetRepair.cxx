@@ -4,6 +4,7 @@
 #include "adapt/VertexMove.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -89,6 +90,9 @@ std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLe
   MutableTetMesh& mesh = ctx.mesh;
   const std::vector<std::pair<double, int>> poor = tetsBelow(ctx, qualityBelow);
   std::size_t moved = 0;
+  // A vertex shared by several poor tets whose search failed fails again until its ball
+  // changes (the search depends on the ball only): the clock of each failure.
+  std::vector<std::uint64_t> failedAt(mesh.points.size(), 0);
   for (const auto& [q, t] : poor)
   {
     ctx.poll();
@@ -99,7 +103,18 @@ std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLe
     const std::array<int, 4> vertices = mesh.tets[t];
     for (int v : vertices)
     {
-      moved += raiseWorstQuality(ctx, v, lengths) ? 1 : 0;
+      if (failedAt[v] != 0 && !mesh.changedSince(v, failedAt[v]))
+      {
+        continue;
+      }
+      if (raiseWorstQuality(ctx, v, lengths))
+      {
+        ++moved;
+      }
+      else
+      {
+        failedAt[v] = mesh.changeClock;
+      }
     }
   }
   return moved;
