@@ -102,6 +102,11 @@ constexpr double kRefillBelowInputBand = 0.75;
 constexpr double kRefillStraightBelowInputBand = 0.85;
 /// A lattice's own edge-length target: it trades the band for right angles by design.
 constexpr EdgeLengthLimits kLatticeLengths{ 0.4, 2.5 };
+/// The range the last-resort operators hold a lattice's edges to: kLatticeLengths with a 2%
+/// margin, since new points carry the interpolated metric and an adaptation loop measures them
+/// in the metric re-evaluated there. Held to [0.4, 2.5] itself, polar-1 orthogonal's edges
+/// sat at 0.4000 in their own metric and 0.3993 re-evaluated (fourth CLI pass).
+constexpr EdgeLengthLimits kLatticeOperatorLengths{ 0.41, 2.45 };
 /// Worst tet a last-resort collapse of a lattice edge shorter than kLatticeLengths may leave.
 constexpr double kLastResortFloorQuality = 0.1;
 /// Tets below this quality after the last stage get the worst-tet repair. Over the Core
@@ -467,13 +472,13 @@ void repairWorstTetsLast(AdaptContext& ctx)
 {
   const OptimizationBands bands = optimizationBandsFor(ctx.stats, ctx.options);
   const EdgeLengthLimits limits = meshIsLattice(ctx.stats, ctx.options)
-    ? kLatticeLengths
+    ? kLatticeOperatorLengths
     : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
   std::size_t moved = 0;
   if (meshIsLattice(ctx.stats, ctx.options))
   {
-    removeEdgesLongerThan(ctx, kLatticeLengths, kLastResortFloorQuality);
-    removeEdgesShorterThan(ctx, kLatticeLengths, kLastResortFloorQuality);
+    removeEdgesLongerThan(ctx, kLatticeOperatorLengths, kLastResortFloorQuality);
+    removeEdgesShorterThan(ctx, kLatticeOperatorLengths, kLastResortFloorQuality);
   }
   else
   {
