@@ -12,11 +12,13 @@ set(classes
 set(private_sources
   MetricAlignVTKConversion.cxx
   MetricAlignFieldTransfer.cxx
+  MetricAlignGatherPieces.cxx
   MetricQualityArrays.cxx)
 set(private_headers
   MetricAlignArrayNames.h
   MetricAlignVTKConversion.h
   MetricAlignFieldTransfer.h
+  MetricAlignGatherPieces.h
   MetricQualityArrays.h)
 
 vtk_module_add_module(MetricAlign::Filters

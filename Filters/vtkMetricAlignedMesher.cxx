@@ -2,6 +2,7 @@
 
 #include "MetricAlignArrayNames.h"
 #include "MetricAlignFieldTransfer.h"
+#include "MetricAlignGatherPieces.h"
 #include "MetricAlignVTKConversion.h"
 #include "MetricQualityArrays.h"
 #include "adapt/MeshAdapter.h"
@@ -190,21 +191,26 @@ int vtkMetricAlignedMesher::FillOutputPortInformation(int port, vtkInformation* 
 int vtkMetricAlignedMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* piece = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* boundary = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !output || !boundary)
+  // The domain is meshed as a whole, on rank 0 under MPI (the other ranks' outputs stay
+  // empty); collective, so before any early return.
+  const vtkSmartPointer<vtkUnstructuredGrid> whole =
+    metricalign::gatherPieces(piece, metricalign::GatherTo::FirstRank);
+  vtkUnstructuredGrid* input = whole;
+  if (!piece || !output || !boundary)
   {
     vtkErrorMacro("Metric Aligned Mesher needs an unstructured grid on its input.");
     return 0;
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
-    return 1; // empty in, empty out
+    return 1; // empty in (or another rank meshes the domain), empty out
   }
 
   int association = -1;
-  vtkDataArray* selected = this->GetInputArrayToProcess(0, inputVector, association);
+  vtkDataArray* selected = this->GetInputArrayToProcess(0, input, association);
   std::vector<Metric> metrics;
   std::string error;
   std::string warning;

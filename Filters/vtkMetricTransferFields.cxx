@@ -1,6 +1,7 @@
 #include "vtkMetricTransferFields.h"
 
 #include "MetricAlignFieldTransfer.h"
+#include "MetricAlignGatherPieces.h"
 #include "MetricAlignVTKConversion.h"
 
 #include "vtkFieldData.h"
@@ -32,8 +33,13 @@ int vtkMetricTransferFields::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[0], 0);
-  vtkUnstructuredGrid* source = vtkUnstructuredGrid::GetData(inputVector[1], 0);
+  vtkUnstructuredGrid* sourcePiece = vtkUnstructuredGrid::GetData(inputVector[1], 0);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  // Each target point interpolates from the whole source, wherever its piece is: under MPI
+  // every rank gets all of it (collective, so before any early return).
+  const vtkSmartPointer<vtkUnstructuredGrid> wholeSource =
+    metricalign::gatherPieces(sourcePiece, metricalign::GatherTo::EveryRank);
+  vtkUnstructuredGrid* source = sourcePiece ? wholeSource.GetPointer() : nullptr;
   if (!target || !output)
   {
     vtkErrorMacro("Metric Transfer Fields needs an unstructured grid on its input (port 0).");

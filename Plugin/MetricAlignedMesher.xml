@@ -15,7 +15,9 @@
         grid with the interpolated "Metric" point array, "RegionId" cell data when the input has
         regions, and the run summary (time per stage, counts, edges in band, quality,
         alignment) in field data as JSON. Output 1: the boundary surface with "BoundaryRegion"
-        cell data. Progress is reported by stage and Abort is honoured.
+        cell data. Progress is reported by stage and Abort is honoured. Under MPI (pvbatch,
+        pvserver) the pieces of a distributed input (without their ghost cells) are gathered on
+        rank 0, which meshes the whole domain; the other ranks' outputs are empty.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -12,7 +12,9 @@
         containing the target cell's vertex centroid. Names, types, component names and active
         attributes are kept; source arrays replace target arrays of the same name. Exact for
         linear fields. Field data "TransferOutsidePoints" counts target points outside the source.
-        The same transfer runs inside the Metric Aligned Mesher.
+        The same transfer runs inside the Metric Aligned Mesher. Under MPI every rank receives
+        the whole Source (its pieces gathered, ghost cells dropped), so each target piece
+        interpolates from all of it.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

@@ -1,0 +1,99 @@
+"""pvbatch under MPI (2 ranks) with the domain split between the ranks, as a parallel solver's
+.pvtu is read: the mesher meshes the whole domain once (one conforming mesh whose boundary is
+the domain's), not each rank its own piece (the pieces' shared face would stay as boundary),
+and Metric Transfer Fields interpolates from the whole source, not from the rank's piece."""
+import os
+import sys
+import tempfile
+
+from paraview import servermanager, simple
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList
+from vtkmodules.vtkFiltersCore import vtkExtractCells
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mesher_checks as C  # noqa: E402
+
+plugin = os.environ["METRICALIGN_PLUGIN"]
+simple.LoadPlugin(plugin, ns=vars(simple))
+# pvbatch runs this script on rank 0 only; the pipeline's filters run on every rank.
+ranks = servermanager.vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
+if ranks != 2:
+    print("FAILED: run with 2 MPI ranks (got %d)" % ranks)
+    sys.exit(1)
+
+PVTU = """<?xml version="1.0"?>
+<VTKFile type="PUnstructuredGrid" version="0.1" byte_order="LittleEndian">
+  <PUnstructuredGrid GhostLevel="0">
+    <PPointData>
+      <PDataArray type="%s" Name="Metric" NumberOfComponents="6"/>
+      <PDataArray type="Float64" Name="Linear"/>
+    </PPointData>
+    <PPoints><PDataArray type="%s" NumberOfComponents="3"/></PPoints>
+    <Piece Source="piece0.vtu"/>
+    <Piece Source="piece1.vtu"/>
+  </PUnstructuredGrid>
+</VTKFile>
+"""
+
+# The box with an analytic metric is written as two pieces (cells with centre x < 0.5 and the
+# others) with the .pvtu listing them; the reader then gives each rank one piece.
+work = os.path.join(tempfile.gettempdir(), "metricalign_pvbatch_mesher")
+pvtu = os.path.join(work, "box.pvtu")
+box = simple.XMLUnstructuredGridReader(
+    FileName=os.path.join(os.environ["METRICALIGN_SOURCE_DIR"], "Data", "box_4.vtu"))
+source = simple.AnalyticMetric(Input=box, MetricKind="Cube Linear", H0=0.05)
+grid = servermanager.Fetch(source)
+linear = vtkDoubleArray()
+linear.SetName("Linear")
+for i in range(grid.GetNumberOfPoints()):
+    x, y, z = grid.GetPoint(i)
+    linear.InsertNextValue(x + 2 * y + 3 * z)
+grid.GetPointData().AddArray(linear)
+os.makedirs(work, exist_ok=True)
+for k in range(2):
+    ids = vtkIdList()
+    for c in range(grid.GetNumberOfCells()):
+        b = grid.GetCell(c).GetBounds()
+        if ((b[0] + b[1]) / 2 < 0.5) == (k == 0):
+            ids.InsertNextId(c)
+    extract = vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(ids)
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetFileName(os.path.join(work, "piece%d.vtu" % k))
+    writer.SetInputConnection(extract.GetOutputPort())
+    writer.Write()
+with open(pvtu, "w") as f:
+    xml_type = {"double": "Float64", "float": "Float32"}
+    f.write(PVTU % (xml_type[grid.GetPointData().GetArray("Metric").GetDataTypeAsString()],
+                    xml_type[grid.GetPoints().GetData().GetDataTypeAsString()]))
+
+reader = simple.XMLPartitionedUnstructuredGridReader(FileName=[pvtu])
+mesher = simple.MetricAlignedMesher(Input=reader, Placement="Standard", MaximumIterations=5,
+                                    TransferFields=0)
+mesh = servermanager.Fetch(mesher)
+transfer = simple.MetricTransferFields(Input=mesher, Source=reader)
+moved = servermanager.Fetch(transfer)
+
+failures = C.validate(mesh, C.Reference(grid, 1.0), "two pieces on two ranks", check_summary=False)
+if mesh.GetNumberOfCells() == 0:
+    failures.append("the mesher produced nothing")
+values = moved.GetPointData().GetArray("Linear")
+if values is None or moved.GetNumberOfPoints() != mesh.GetNumberOfPoints():
+    failures.append("Metric Transfer Fields gave no Linear array on the mesh's points")
+else:
+    worst = 0.0
+    for i in range(moved.GetNumberOfPoints()):
+        x, y, z = moved.GetPoint(i)
+        worst = max(worst, abs(values.GetValue(i) - (x + 2 * y + 3 * z)))
+    if worst > 1e-9:
+        failures.append("transferred Linear is off by up to %.3g (a linear field is exact)" % worst)
+def fail(message):
+    print("FAILED:" + message)
+    sys.exit(1)
+
+
+C.report(failures, fail)
+print("tets %d" % mesh.GetNumberOfCells())
+print("test_pvbatch_mesher: OK")
