@@ -75,8 +75,16 @@ mesher = simple.MetricAlignedMesher(Input=reader, Placement="Standard", MaximumI
 mesh = servermanager.Fetch(mesher)
 transfer = simple.MetricTransferFields(Input=mesher, Source=reader)
 moved = servermanager.Fetch(transfer)
+# With a layer of ghost cells the pieces overlap: the copies must not be meshed twice.
+ghosted = simple.GhostCellsGenerator(Input=reader, BuildIfRequired=0)
+ghosted.UpdatePipeline()
+ghost_mesh = servermanager.Fetch(simple.MetricAlignedMesher(
+    Input=ghosted, Metric=["POINTS", "Metric"], Placement="Standard", MaximumIterations=5,
+    TransferFields=0))
 
 failures = C.validate(mesh, C.Reference(grid, 1.0), "two pieces on two ranks", check_summary=False)
+failures += C.validate(ghost_mesh, C.Reference(grid, 1.0), "pieces with ghost cells",
+                       check_summary=False)
 if mesh.GetNumberOfCells() == 0:
     failures.append("the mesher produced nothing")
 values = moved.GetPointData().GetArray("Linear")
