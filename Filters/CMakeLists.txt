@@ -13,12 +13,14 @@ set(private_sources
   MetricAlignVTKConversion.cxx
   MetricAlignFieldTransfer.cxx
   MetricAlignGatherPieces.cxx
+  MetricAlignMergeBlocks.cxx
   MetricQualityArrays.cxx)
 set(private_headers
   MetricAlignArrayNames.h
   MetricAlignVTKConversion.h
   MetricAlignFieldTransfer.h
   MetricAlignGatherPieces.h
+  MetricAlignMergeBlocks.h
   MetricQualityArrays.h)
 
 vtk_module_add_module(MetricAlign::Filters

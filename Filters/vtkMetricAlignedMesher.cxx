@@ -3,6 +3,7 @@
 #include "MetricAlignArrayNames.h"
 #include "MetricAlignFieldTransfer.h"
 #include "MetricAlignGatherPieces.h"
+#include "MetricAlignMergeBlocks.h"
 #include "MetricAlignVTKConversion.h"
 #include "MetricQualityArrays.h"
 #include "adapt/MeshAdapter.h"
@@ -15,6 +16,7 @@
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
@@ -178,6 +180,14 @@ vtkMetricAlignedMesher::~vtkMetricAlignedMesher()
   this->SetBoundaryRegionArrayName(nullptr);
 }
 
+int vtkMetricAlignedMesher::FillInputPortInformation(int, vtkInformation* info)
+{
+  // A composite input is taken whole (MetricAlignMergeBlocks.h), not block by block.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  return 1;
+}
+
 int vtkMetricAlignedMesher::FillOutputPortInformation(int port, vtkInformation* info)
 {
   if (port == 1)
@@ -192,6 +202,18 @@ int vtkMetricAlignedMesher::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* piece = vtkUnstructuredGrid::GetData(inputVector[0], 0);
+  metricalign::MergedBlocks blocks;
+  if (auto* composite = vtkCompositeDataSet::GetData(inputVector[0], 0))
+  {
+    blocks = metricalign::mergeVolumeBlocks(composite, this->RegionArrayName);
+    piece = blocks.grid;
+    if (blocks.skippedBlocks > 0)
+    {
+      vtkWarningMacro(<< blocks.skippedBlocks
+                      << " input blocks have no 3D cells (surfaces, lines or points) and were "
+                         "left out of the domain.");
+    }
+  }
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkPolyData* boundary = vtkPolyData::GetData(outputVector, 1);
   // The domain is meshed as a whole, on rank 0 under MPI (the other ranks' outputs stay

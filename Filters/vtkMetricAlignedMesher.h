@@ -154,6 +154,7 @@ public:
 protected:
   vtkMetricAlignedMesher();
   ~vtkMetricAlignedMesher() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 

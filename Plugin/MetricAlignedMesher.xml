@@ -26,9 +26,16 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkUnstructuredGrid"/>
+          <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="point"/>
-        <Documentation>The background mesh: linear 3D cells with a metric point tensor array.</Documentation>
+        <Documentation>
+          The background mesh: linear 3D cells with a metric point tensor array. A multiblock
+          input (multi-zone solver output) is meshed as one domain: its blocks with 3D cells are
+          appended with their shared points merged, each block becoming a region whose
+          interfaces are kept (unless every block carries the Region Array), and blocks without
+          3D cells (boundary patches) are left out with a warning.
+        </Documentation>
       </InputProperty>
       <StringVectorProperty name="Metric" label="Metric" command="SetInputArrayToProcess"
         number_of_elements="5" element_types="0 0 0 0 2">

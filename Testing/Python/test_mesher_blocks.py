@@ -1,0 +1,80 @@
+"""Metric Aligned Mesher on a composite input (multi-zone solver output): the blocks with 3D
+cells are meshed as one domain, one conforming grid, each block a region whose interfaces are
+kept; blocks without 3D cells are left out with a warning; blocks that all carry the region
+array keep its values. Without this, ParaView ran the mesher per block and returned blocks
+meshed apart, not conforming where they touch."""
+import numpy as np
+from vtkmodules.vtkCommonCore import vtkIdList, vtkIntArray
+from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+from vtkmodules.vtkFiltersCore import vtkExtractCells
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+
+import mesher_checks as C
+import metricalign_testing as T
+
+T.load_plugin()
+SIDE = 0.4
+grid = T.structured_metric_grid(4, 1.0, (0.1, 0.1, 0.1), T.rotation((0, 0, 1), 0.0))
+
+
+def half(left, region=None):
+    ids = vtkIdList()
+    for c in range(grid.GetNumberOfCells()):
+        b = grid.GetCell(c).GetBounds()
+        if ((b[0] + b[1]) / 2 < SIDE / 2) == left:
+            ids.InsertNextId(c)
+    extract = vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(ids)
+    extract.Update()
+    piece = extract.GetOutput()
+    if region is not None:
+        tags = vtkIntArray()
+        tags.SetName("RegionId")
+        tags.SetNumberOfTuples(piece.GetNumberOfCells())
+        tags.Fill(region)
+        piece.GetCellData().AddArray(tags)
+    return piece
+
+
+def blocks(*datasets):
+    mb = vtkMultiBlockDataSet()
+    for k, d in enumerate(datasets):
+        mb.SetBlock(k, d)
+    return T.producer(mb)
+
+
+def centroids_x(mesh):
+    P = C.points_of(mesh)
+    tets, _ = C.tets_of(mesh)
+    return P[tets].mean(axis=1)[:, 0]
+
+
+reference = C.Reference(grid, SIDE ** 3)
+options = dict(Metric=["POINTS", "Metric"], Placement="Standard", MaximumIterations=5)
+
+# Two zones and a surface block (as a reader's boundary patches come).
+surface = vtkGeometryFilter()
+surface.SetInputData(half(True))
+surface.Update()
+run = C.run_mesher(blocks(half(True), half(False), surface.GetOutput()), **options)
+T.check(not run.errors, "errors: %s" % run.errors)
+C.report(C.validate(run.mesh, reference, "two zones", check_summary=False), T.fail)
+region = run.mesh.GetCellData().GetArray("RegionId")
+T.check(region, "no RegionId on the output of two zones")
+values = np.array([region.GetValue(i) for i in range(region.GetNumberOfTuples())])
+T.check(set(values.tolist()) == {0, 1}, "regions %s, expected the zones 0 and 1" % set(values.tolist()))
+x = centroids_x(run.mesh)
+T.check(np.all(x[values == 0] < SIDE / 2) and np.all(x[values == 1] > SIDE / 2),
+        "the zones' interface x = %.2f was not kept" % (SIDE / 2))
+T.check(any("left out" in w for w in run.warnings),
+        "no warning about the surface block: %s" % run.warnings)
+
+# Zones that carry their own region ids keep them (here one region: the interface may go).
+run = C.run_mesher(blocks(half(True, 7), half(False, 7)), **options)
+T.check(not run.errors, "errors: %s" % run.errors)
+C.report(C.validate(run.mesh, reference, "tagged zones", check_summary=False), T.fail)
+region = run.mesh.GetCellData().GetArray("RegionId")
+T.check(region is not None and region.GetRange() == (7.0, 7.0),
+        "tagged zones: RegionId %s, expected 7 everywhere" % str(region.GetRange() if region else None))
+print("test_mesher_blocks: OK")
