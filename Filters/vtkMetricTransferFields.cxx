@@ -2,8 +2,10 @@
 
 #include "MetricAlignFieldTransfer.h"
 #include "MetricAlignGatherPieces.h"
+#include "MetricAlignMergeBlocks.h"
 #include "MetricAlignVTKConversion.h"
 
+#include "vtkCompositeDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -29,11 +31,28 @@ void vtkMetricTransferFields::SetSourceData(vtkDataObject* source)
   this->SetInputData(1, source);
 }
 
+int vtkMetricTransferFields::FillInputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  if (port == 1)
+  {
+    // A multiblock source (multi-zone solver output) is one field: its 3D blocks, appended.
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+  }
+  return 1;
+}
+
 int vtkMetricTransferFields::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* sourcePiece = vtkUnstructuredGrid::GetData(inputVector[1], 0);
+  metricalign::MergedBlocks sourceBlocks;
+  if (auto* composite = vtkCompositeDataSet::GetData(inputVector[1], 0))
+  {
+    sourceBlocks = metricalign::mergeVolumeBlocks(composite, nullptr);
+    sourcePiece = sourceBlocks.grid;
+  }
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   // Each target point interpolates from the whole source, wherever its piece is: under MPI
   // every rank gets all of it (collective, so before any early return).

@@ -34,6 +34,7 @@ public:
 protected:
   vtkMetricTransferFields();
   ~vtkMetricTransferFields() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:

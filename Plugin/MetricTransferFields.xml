@@ -33,8 +33,12 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkUnstructuredGrid"/>
+          <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
-        <Documentation>The source grid (linear 3D cells) whose point and cell arrays are transferred.</Documentation>
+        <Documentation>
+          The source grid (linear 3D cells) whose point and cell arrays are transferred. A
+          multiblock source is one field: its blocks with 3D cells, appended.
+        </Documentation>
       </InputProperty>
     </SourceProxy>
   </ProxyGroup>

@@ -2,9 +2,11 @@
 cells are meshed as one domain, one conforming grid, each block a region whose interfaces are
 kept; blocks without 3D cells are left out with a warning; blocks that all carry the region
 array keep its values. Without this, ParaView ran the mesher per block and returned blocks
-meshed apart, not conforming where they touch."""
+meshed apart, not conforming where they touch. Metric Transfer Fields takes a multiblock Source
+as one field."""
 import numpy as np
-from vtkmodules.vtkCommonCore import vtkIdList, vtkIntArray
+from paraview import simple
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray
 from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
 from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
@@ -15,6 +17,12 @@ import metricalign_testing as T
 T.load_plugin()
 SIDE = 0.4
 grid = T.structured_metric_grid(4, 1.0, (0.1, 0.1, 0.1), T.rotation((0, 0, 1), 0.0))
+linear = vtkDoubleArray()
+linear.SetName("Linear")
+for i in range(grid.GetNumberOfPoints()):
+    px, py, pz = grid.GetPoint(i)
+    linear.InsertNextValue(1.0 + px - 2.0 * py + 3.0 * pz)
+grid.GetPointData().AddArray(linear)
 
 
 def half(left, region=None):
@@ -77,4 +85,15 @@ C.report(C.validate(run.mesh, reference, "tagged zones", check_summary=False), T
 region = run.mesh.GetCellData().GetArray("RegionId")
 T.check(region is not None and region.GetRange() == (7.0, 7.0),
         "tagged zones: RegionId %s, expected 7 everywhere" % str(region.GetRange() if region else None))
+# A multiblock Source for Metric Transfer Fields: both zones are the field (a linear one is
+# exact everywhere, on either side of the interface).
+transfer = simple.MetricTransferFields(Input=T.producer(run.mesh),
+                                       Source=blocks(half(True), half(False)))
+transfer.UpdatePipeline()
+moved = simple.servermanager.Fetch(transfer)
+values = moved.GetPointData().GetArray("Linear")
+T.check(values is not None, "no Linear array transferred from the multiblock Source")
+worst = max(abs(values.GetValue(i) - (1.0 + p[0] - 2.0 * p[1] + 3.0 * p[2]))
+            for i, p in enumerate(moved.GetPoint(k) for k in range(moved.GetNumberOfPoints())))
+T.check(worst < 1e-9, "Linear transferred from the two zones is off by up to %.3g" % worst)
 print("test_mesher_blocks: OK")
