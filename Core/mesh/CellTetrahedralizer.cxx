@@ -119,6 +119,38 @@ int linearCellSize(unsigned char type)
   }
 }
 
+/// The linear cell made by the corner points of a higher-order 3D cell (quadratic, Lagrange,
+/// Bezier: VTK lists the corners first, in the linear cell's order); 0 when not one.
+unsigned char linearCornerCell(unsigned char type)
+{
+  switch (type)
+  {
+    case 24: // quadratic tetra
+    case 71: // Lagrange tetrahedron
+    case 78: // Bezier tetrahedron
+      return kVtkTetra;
+    case 25: // quadratic hexahedron
+    case 29: // triquadratic hexahedron
+    case 33: // biquadratic-quadratic hexahedron
+    case 72: // Lagrange hexahedron
+    case 79: // Bezier hexahedron
+      return kVtkHexahedron;
+    case 26: // quadratic wedge
+    case 31: // quadratic-linear wedge
+    case 32: // biquadratic-quadratic wedge
+    case 73: // Lagrange wedge
+    case 80: // Bezier wedge
+      return kVtkWedge;
+    case 27: // quadratic pyramid
+    case 37: // triquadratic pyramid
+    case 74: // Lagrange pyramid
+    case 81: // Bezier pyramid
+      return kVtkPyramid;
+    default:
+      return 0;
+  }
+}
+
 Polygon polygon(std::initializer_list<int> ids)
 {
   Polygon p;
@@ -449,12 +481,19 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   static constexpr std::array<int, 8> kHexFromVoxel{ { 0, 1, 3, 2, 4, 5, 7, 6 } };
   for (std::size_t c = 0; c < cells.numCells; ++c)
   {
-    const unsigned char type = cells.types[c];
+    unsigned char type = cells.types[c];
     const int dim = cellDimension(type);
     if (dim >= 0 && dim < 3)
     {
       ++result.skippedCells;
       continue;
+    }
+    // A higher-order cell is meshed through its corners (its other nodes stay unused points).
+    const unsigned char corners = linearCornerCell(type);
+    if (corners != 0)
+    {
+      type = corners;
+      ++result.linearisedCells;
     }
     const int size = linearCellSize(type);
     if (size == 0)
@@ -464,7 +503,7 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
     }
     const std::int64_t begin = cells.offsets[c];
     const std::int64_t end = cells.offsets[c + 1];
-    bool valid = end - begin == size && begin >= 0;
+    bool valid = (corners != 0 ? end - begin > size : end - begin == size) && begin >= 0;
     ids.resize(static_cast<std::size_t>(size));
     for (int k = 0; valid && k < size; ++k)
     {
@@ -493,7 +532,10 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   std::ostringstream summary;
   appendCount(summary, malformed, "malformed cells ignored");
   appendCount(summary, result.skippedCells, "non-3D cells skipped");
-  appendCount(summary, result.unsupportedCells, "non-linear or unsupported 3D cells ignored");
+  appendCount(summary, result.unsupportedCells, "unsupported 3D cells (polyhedra) ignored");
+  appendCount(summary, result.linearisedCells,
+    "higher-order cells meshed through their corner points (curved edges and faces taken "
+    "straight)");
   appendCount(summary, result.invertedCells, "inverted cells re-oriented");
   appendCount(summary, result.steinerPoints, "non-convex cells split with a centroid point");
   appendCount(summary, result.badCells, "badly twisted cells (partly dropped)");

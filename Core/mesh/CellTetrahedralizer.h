@@ -63,8 +63,10 @@ struct TetrahedralizeResult
   TetMesh mesh;
   std::vector<std::int64_t> parentCell; ///< input cell of each tet
   std::size_t skippedCells = 0;         ///< non-3D cells (vertices, lines, triangles, quads, ...)
-  std::size_t unsupportedCells = 0;     ///< 3D but not linear (quadratic, polyhedron, ...)
-  std::size_t degenerateTets = 0;       ///< zero-volume or repeated-vertex tets: dropped
+  std::size_t unsupportedCells = 0;     ///< 3D but neither linear nor higher-order (polyhedron)
+  std::size_t linearisedCells = 0; ///< higher-order cells (quadratic, Lagrange, Bezier) used by
+                                   ///< their corner points: curved edges and faces made straight
+  std::size_t degenerateTets = 0;  ///< zero-volume or repeated-vertex tets: dropped
   std::size_t degenerateCells = 0; ///< cells with no volume at all (flat or collapsed): no tets
   std::size_t invertedCells = 0;   ///< cells whose tets came out negative: re-oriented
   std::size_t steinerPoints = 0;   ///< centroids added for non-star-shaped cells

@@ -183,6 +183,59 @@ TEST(Tetrahedralizer, UnitCubeHexAndVoxel)
   }
 }
 
+// Finite-element output: a quadratic hexahedron (20 nodes) and, on top of it, a quadratic
+// tetra (10 nodes) and a Lagrange wedge (18 nodes) are meshed through their corners; their
+// mid-edge and face nodes stay unused points.
+TEST(Tetrahedralizer, HigherOrderCellsAreMeshedThroughTheirCorners)
+{
+  std::vector<Vec3> points;
+  auto add = [&](double x, double y, double z)
+  {
+    points.emplace_back(x, y, z);
+    return static_cast<std::int64_t>(points.size() - 1);
+  };
+  const std::vector<std::int64_t> cube{ add(0, 0, 0), add(1, 0, 0), add(1, 1, 0), add(0, 1, 0),
+    add(0, 0, 1), add(1, 0, 1), add(1, 1, 1), add(0, 1, 1) };
+  const std::int64_t apex = add(0, 0, 2), wedgeTop0 = add(1, 0, 2), wedgeTop1 = add(1, 1, 2);
+  CellList cells;
+  std::vector<std::int64_t> hex20(cube);
+  for (int k = 0; k < 12; ++k)
+  {
+    hex20.push_back(add(0.5, 0.5, 0.5)); // stands for the mid-edge nodes: never used
+  }
+  cells.add(25, hex20);
+  std::vector<std::int64_t> tet10{ cube[4], cube[5], cube[7], apex };
+  for (int k = 0; k < 6; ++k)
+  {
+    tet10.push_back(add(0.2, 0.2, 1.2));
+  }
+  cells.add(24, tet10);
+  std::vector<std::int64_t> wedge18{ cube[5], cube[7], cube[6], wedgeTop0, apex, wedgeTop1 };
+  // (wedge corners: triangle (5, 7, 6) at z = 1 below triangle (top0, apex, top1) at z = 2)
+  for (int k = 0; k < 12; ++k)
+  {
+    wedge18.push_back(add(0.8, 0.6, 1.5));
+  }
+  cells.add(73, wedge18);
+
+  const TetrahedralizeResult r = tetrahedralizeCells(points, cells.arrays());
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.linearisedCells, 3u);
+  EXPECT_EQ(r.unsupportedCells, 0u);
+  EXPECT_EQ(r.invertedCells, 0u);
+  EXPECT_NE(r.message.find("corner points"), std::string::npos) << r.message;
+  const MeshCheck c = checkMesh(r.mesh);
+  // The cube, the tet (1/6) and the wedge over the other half of the top face (1/2).
+  EXPECT_NEAR(c.volume, 1.0 + 1.0 / 6.0 + 0.5, 1e-12);
+  for (const auto& t : r.mesh.tets)
+  {
+    for (int v : t)
+    {
+      EXPECT_TRUE(v < 11) << "a tet uses a mid-node (point " << v << ")";
+    }
+  }
+}
+
 TEST(Tetrahedralizer, HexGridConformsForAnyLabelling)
 {
   const int n = 3;
@@ -243,11 +296,11 @@ TEST(Tetrahedralizer, MixedMeshIsConforming)
   cells.add(kVtkTetra, { grid(3, 0, 1), grid(2, 0, 0), grid(2, 0, 1), centre });
   cells.add(kVtkTetra, { grid(3, 1, 1), grid(2, 1, 0), grid(3, 1, 0), centre });
   cells.add(kVtkTetra, { grid(2, 1, 1), grid(2, 1, 0), grid(3, 1, 1), centre });
-  // 2D and 1D cells are skipped, quadratic 3D cells reported as unsupported.
+  // 2D and 1D cells are skipped, polyhedra reported as unsupported.
   cells.add(9, { grid(0, 0, 0), grid(1, 0, 0), grid(1, 1, 0), grid(0, 1, 0) });
   cells.add(5, { grid(0, 0, 0), grid(1, 0, 0), grid(1, 1, 0) });
   cells.add(3, { grid(0, 0, 0), grid(1, 0, 0) });
-  cells.add(24, std::vector<std::int64_t>(10, 0));
+  cells.add(42, std::vector<std::int64_t>(8, 0));
 
   const TetrahedralizeResult r = tetrahedralizeCells(points, cells.arrays());
   ASSERT_TRUE(r.ok) << r.message;
