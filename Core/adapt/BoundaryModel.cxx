@@ -381,21 +381,19 @@ std::size_t BoundaryModel::patchIndex(int tag) const
                                              : patchTags.size();
 }
 
-Vec3 BoundaryModel::projectToSurface(const Vec3& p, int tag) const
+namespace
 {
-  const std::size_t k = patchIndex(tag);
-  if (k == patchTags.size())
-  {
-    return p;
-  }
-  const std::vector<int>& ids = patchTriangles[k];
+/// The point of the tree's items nearest p (p itself for an empty tree); closestPoint(item)
+/// gives the item's point nearest p.
+template <class ClosestPoint>
+Vec3 nearestPoint(const BoxTree& tree, const Vec3& p, ClosestPoint closestPoint)
+{
   Vec3 best = p;
   double best2 = std::numeric_limits<double>::infinity();
-  patchTrees[k].nearest(p,
+  tree.nearest(p,
     [&](int item)
     {
-      const auto& t = tris[ids[item]];
-      const Vec3 q = closestPointOnTriangle(p, t[0], t[1], t[2]);
+      const Vec3 q = closestPoint(item);
       const double d2 = (q - p).squaredNorm();
       if (d2 < best2)
       {
@@ -406,24 +404,28 @@ Vec3 BoundaryModel::projectToSurface(const Vec3& p, int tag) const
     });
   return best;
 }
+} // namespace
+
+Vec3 BoundaryModel::projectToSurface(const Vec3& p, int tag) const
+{
+  const std::size_t k = patchIndex(tag);
+  if (k == patchTags.size())
+  {
+    return p;
+  }
+  const std::vector<int>& ids = patchTriangles[k];
+  return nearestPoint(patchTrees[k], p,
+    [&](int item)
+    {
+      const auto& t = tris[ids[item]];
+      return closestPointOnTriangle(p, t[0], t[1], t[2]);
+    });
+}
 
 Vec3 BoundaryModel::projectToRidge(const Vec3& p) const
 {
-  Vec3 best = p;
-  double best2 = std::numeric_limits<double>::infinity();
-  ridgeTree.nearest(p,
-    [&](int item)
-    {
-      const Vec3 q = closestPointOnSegment(p, segs[item][0], segs[item][1]);
-      const double d2 = (q - p).squaredNorm();
-      if (d2 < best2)
-      {
-        best2 = d2;
-        best = q;
-      }
-      return d2;
-    });
-  return best;
+  return nearestPoint(
+    ridgeTree, p, [&](int item) { return closestPointOnSegment(p, segs[item][0], segs[item][1]); });
 }
 
 } // namespace metricalign
