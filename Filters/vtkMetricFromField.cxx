@@ -6,6 +6,7 @@
 #include "metric/MultiscaleMetric.h"
 
 #include "vtkCellData.h"
+#include "vtkCellDataToPointData.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -157,54 +158,61 @@ int vtkMetricFromField::RequestData(
     const char* selectedName = info && info->Has(vtkDataObject::FIELD_NAME())
       ? info->Get(vtkDataObject::FIELD_NAME())
       : nullptr;
-    if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
+    const char* name = selected ? selected->GetName() : selectedName;
+    if (!name || !*name)
     {
-      vtkErrorMacro("The field '" << selected->GetName()
-                                  << "' is cell data; Metric From Field needs a point field "
-                                     "(apply Cell Data to Point Data first).");
+      vtkErrorMacro("No field selected: choose a point or cell scalar or vector array.");
       return 0;
     }
-    if (!selected)
-    {
-      if (selectedName && input->GetCellData()->GetArray(selectedName))
-      {
-        vtkErrorMacro("The field '" << selectedName
-                                    << "' is cell data; Metric From Field needs a point field "
-                                       "(apply Cell Data to Point Data first).");
-      }
-      else if (selectedName && *selectedName)
-      {
-        vtkErrorMacro("No point array named '" << selectedName << "'.");
-      }
-      else
-      {
-        vtkErrorMacro("No field selected: choose a point scalar or vector array.");
-      }
-      return 0;
-    }
-    choices.push_back({ selected->GetName() ? selected->GetName() : "", this->Component });
+    choices.push_back({ name, this->Component });
   }
   for (const FieldChoice& f : parseFieldList(this->AdditionalFields))
   {
     choices.push_back(f);
   }
+  // Finite-volume solvers store their fields per cell: those are averaged to the points first
+  // (Cell Data to Point Data), the recovery needing point values.
+  vtkNew<vtkUnstructuredGrid> fields;
+  fields->ShallowCopy(input);
+  std::vector<std::string> cellFields;
+  for (const FieldChoice& f : choices)
+  {
+    const char* n = f.name.c_str();
+    if (!input->GetPointData()->GetArray(n) && input->GetCellData()->GetArray(n) &&
+      std::find(cellFields.begin(), cellFields.end(), f.name) == cellFields.end())
+    {
+      cellFields.push_back(f.name);
+    }
+  }
+  if (!cellFields.empty())
+  {
+    vtkNew<vtkCellDataToPointData> toPoints;
+    toPoints->SetInputData(input);
+    toPoints->ProcessAllArraysOff();
+    std::string list;
+    for (const std::string& n : cellFields)
+    {
+      toPoints->AddCellDataArray(n.c_str());
+      list += (list.empty() ? "'" : ", '") + n + "'";
+    }
+    toPoints->Update();
+    for (const std::string& n : cellFields)
+    {
+      fields->GetPointData()->AddArray(
+        vtkDataSet::SafeDownCast(toPoints->GetOutput())->GetPointData()->GetArray(n.c_str()));
+    }
+    vtkWarningMacro("Cell field(s) " << list
+                                     << " averaged to the points (Cell Data to Point Data) for "
+                                        "the Hessian recovery.");
+  }
   std::vector<std::vector<double>> values(choices.size());
   std::vector<double> ranges(choices.size());
   for (std::size_t k = 0; k < choices.size(); ++k)
   {
-    vtkDataArray* a = input->GetPointData()->GetArray(choices[k].name.c_str());
+    vtkDataArray* a = fields->GetPointData()->GetArray(choices[k].name.c_str());
     if (!a)
     {
-      if (input->GetCellData()->GetArray(choices[k].name.c_str()))
-      {
-        vtkErrorMacro("The field '" << choices[k].name
-                                    << "' is cell data; Metric From Field needs a point field "
-                                       "(apply Cell Data to Point Data first).");
-      }
-      else
-      {
-        vtkErrorMacro("No point array named '" << choices[k].name << "'.");
-      }
+      vtkErrorMacro("No point or cell array named '" << choices[k].name << "'.");
       return 0;
     }
     std::string message;

@@ -15,8 +15,9 @@
         Output: the input plus the point arrays "Metric" (6 components XX, YY, ZZ, XY, YZ, XZ,
         the active tensors) and "Hessian" (of the first field); field data "MetricComplexity"
         (achieved), "MetricTargetComplexity", "MetricPredictedVertices" (about sqrt(2) C) and
-        "MetricFromFieldMessage". Any linear 3D cells are accepted. Cell-data fields are
-        refused: apply Cell Data to Point Data first. 2D grids are refused.
+        "MetricFromFieldMessage". Any linear 3D cells are accepted. A cell-data field is
+        averaged to the points first (as Cell Data to Point Data does), with a warning; near the
+        boundary that averaging is one-sided and biases the Hessian. 2D grids are refused.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -26,8 +27,8 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point"/>
-        <Documentation>A 3D unstructured grid (linear cells) carrying the solution as point data.</Documentation>
+        <InputArrayDomain name="input_array" attribute_type="any"/>
+        <Documentation>A 3D unstructured grid (linear cells) carrying the solution as point or cell data.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Field" label="Field" command="SetInputArrayToProcess"
         number_of_elements="5" element_types="0 0 0 0 2" default_values="0">
@@ -37,8 +38,9 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The point field whose Hessian drives the metric: a scalar, or a vector (its magnitude or
-          one component, see Component). Default: the first point array.
+          The field whose Hessian drives the metric (point data, or cell data averaged to the
+          points): a scalar, or a vector (its magnitude or one component, see Component).
+          Default: the first point array.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Component" label="Component" command="SetComponent"
@@ -52,7 +54,8 @@
       <StringVectorProperty name="AdditionalFields" label="Additional Fields"
         command="SetAdditionalFields" number_of_elements="1" default_values="">
         <Documentation>
-          More point fields whose metrics are intersected with the first field's: names separated
+          More fields (point, or cell data averaged to the points) whose metrics are intersected
+          with the first field's: names separated
           by commas or spaces, each optionally "name:k" for component k (the magnitude otherwise).
           Each field is scaled alone to the target, then the intersection is rescaled to it.
           Default empty.

@@ -208,14 +208,29 @@ a = add_point_field(g, gc, "f", quadratic)
 a.SetValue(7, float("nan"))
 run(g, expect_error="point 7", Field=["POINTS", "f"])
 
-g, gc = kuhn_grid(3)
+# A cell field (finite-volume output) is averaged to the points first, with a warning: on the
+# quadratic, its cell-centre values give about the point field's metric inside the grid.
+g, gc = kuhn_grid(6)
 cells = vtkDoubleArray()
 cells.SetName("cf")
 for c in range(g.GetNumberOfCells()):
-    cells.InsertNextValue(c)
+    ids = [g.GetCell(c).GetPointId(i) for i in range(4)]
+    cells.InsertNextValue(quadratic([sum(gc[i][a] for i in ids) / 4 for a in range(3)]))
 g.GetCellData().AddArray(cells)
 add_point_field(g, gc, "f", quadratic)
-run(g, expect_error="Cell Data to Point Data", Field=["CELLS", "cf"])
+from_cells, text = run(g, Field=["CELLS", "cf"])
+T.check("averaged to the points" in text, "cell field: no warning that it was averaged: " + text)
+T.check(from_cells.GetPointData().GetArray("Metric") is not None, "cell field: no Metric")
+hc = from_cells.GetPointData().GetArray("Hessian")
+inner = [i for i, p in enumerate(gc) if all(0.3 < x < 0.7 for x in p)]
+# The recovered Hessian inside the grid against the exact one (largest entry H_xx or so).
+k, exact = max(enumerate([H[0][0], H[1][1], H[2][2]]), key=lambda e: abs(e[1]))
+ratios = sorted(hc.GetComponent(i, k) / exact for i in inner)
+median = ratios[len(ratios) // 2]
+print("cell field: recovered Hessian / exact (component %d), median over %d inner points %.3f" % (
+    k, len(inner), median))
+T.check(0.8 < median < 1.25, "cell field: recovered Hessian %.3f of the exact one" % median)
+run(g, expect_error="No point or cell array", Field=["POINTS", "missing"])
 
 flat = vtkUnstructuredGrid()
 fp = vtkPoints()
