@@ -55,8 +55,8 @@
         command="SetAdditionalFields" number_of_elements="1" default_values="">
         <Documentation>
           More fields (point, or cell data averaged to the points) whose metrics are intersected
-          with the first field's: names separated
-          by commas or spaces, each optionally "name:k" for component k (the magnitude otherwise).
+          with the first field's: names separated by commas or spaces, each optionally "name:k"
+          for component k (the magnitude otherwise).
           Each field is scaled alone to the target, then the intersection is rescaled to it.
           Default empty.
         </Documentation>
