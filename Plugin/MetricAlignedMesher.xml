@@ -156,8 +156,9 @@
           The cap applies to each optimisation stage (the orthogonal lattice's second fill has
           its own). On an orthogonal lattice, a short edge at the boundary that no collapse can
           remove is lengthened by moving its end along its patch or ridge, and after the last
-          cycle the edges still outside [0.4, 2.5] are split, swapped away, lengthened or
-          collapsed (new tets kept above quality 0.1). After the last stage,
+          cycle the edges still outside [0.41, 2.45] (the [0.4, 2.5] target with a 2% margin for
+          the metric an adaptation loop re-evaluates at the new points) are split, swapped away,
+          lengthened or collapsed (new tets kept above quality 0.1). After the last stage,
           the vertices of tets below quality 0.4 move where the worst tet of their ball is better
           (a pattern search; edges stay within the placement's length target; for Standard and
           Aligned, those of tets below 0.3 first move with edges kept within [0.5, 2], trading
