@@ -10,11 +10,11 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
-#include "vtkPointData.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
@@ -65,7 +65,8 @@ bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association
     ? selection->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
   std::string message;
-  vtkDataArray* metricArray = resolveMetricArray(input, selected, association, selectedName, message);
+  vtkDataArray* metricArray =
+    resolveMetricArray(input, selected, association, selectedName, message);
   if (!metricArray)
   {
     error = message + ".";
@@ -95,8 +96,7 @@ bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
   if (numComponents != 6 && numComponents != 9)
   {
     message = std::string("metric array '") + (array->GetName() ? array->GetName() : "") +
-      "' must have 6 (XX,YY,ZZ,XY,YZ,XZ) or 9 components, it has " +
-      std::to_string(numComponents);
+      "' must have 6 (XX,YY,ZZ,XY,YZ,XZ) or 9 components, it has " + std::to_string(numComponents);
     return false;
   }
   const vtkIdType numTuples = array->GetNumberOfTuples();
@@ -235,6 +235,42 @@ TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vect
   }
   CellArrays arrays{ offsets.data(), connectivity.data(), types.data(),
     static_cast<std::size_t>(numCells) };
+  // Polyhedra: their faces (VTK's face stream, ids mapped like the connectivity's).
+  std::vector<std::int64_t> faceStream, faceLocations;
+  vtkIdTypeArray* faces = grid->GetFaces();
+  vtkIdTypeArray* locations = grid->GetFaceLocations();
+  if (faces && locations && locations->GetNumberOfValues() == numCells)
+  {
+    faceStream.assign(faces->GetPointer(0), faces->GetPointer(0) + faces->GetNumberOfValues());
+    faceLocations.assign(locations->GetPointer(0), locations->GetPointer(0) + numCells);
+    if (canonical)
+    {
+      for (vtkIdType c = 0; c < numCells; ++c)
+      {
+        std::int64_t at = faceLocations[static_cast<std::size_t>(c)];
+        if (at < 0 || at >= static_cast<std::int64_t>(faceStream.size()))
+        {
+          continue;
+        }
+        const std::int64_t count = faceStream[static_cast<std::size_t>(at++)];
+        for (std::int64_t f = 0; f < count && at < static_cast<std::int64_t>(faceStream.size());
+             ++f)
+        {
+          const std::int64_t n = faceStream[static_cast<std::size_t>(at++)];
+          for (std::int64_t k = 0; k < n && at < static_cast<std::int64_t>(faceStream.size());
+               ++k, ++at)
+          {
+            std::int64_t& id = faceStream[static_cast<std::size_t>(at)];
+            id = (id >= 0 && id < static_cast<std::int64_t>(canonical->size())) ? (*canonical)[id]
+                                                                                : id;
+          }
+        }
+      }
+    }
+    arrays.faceStream = faceStream.data();
+    arrays.faceLocations = faceLocations.data();
+    arrays.faceStreamSize = faceStream.size();
+  }
   return tetrahedralizeCells(points, arrays);
 }
 

@@ -6,8 +6,8 @@
         long_help="Generates a valid, boundary-conforming tetrahedral mesh of the input's domain whose edges have unit length in the metric, with metric-aligned or metric-orthogonal point placement and local reconnection.">
         Generates a valid, boundary-conforming tetrahedral mesh of the input's domain whose edges
         have unit length in the metric. The input is the background mesh: any linear 3D cells
-        (tetrahedra, hexahedra, voxels, wedges, pyramids; higher-order cells through their
-        corner points, with a warning) with a metric point tensor array; the
+        (tetrahedra, hexahedra, voxels, wedges, pyramids, prisms, polyhedra; higher-order
+        cells through their corner points, with a warning) with a metric point tensor array; the
         metric is interpolated (log-Euclidean) from it at every new point. Coincident input
         points (cells carrying their own copies of shared points) are merged first, with a
         warning, so the domain is meshed as one piece. The boundary is

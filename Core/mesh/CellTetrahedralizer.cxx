@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <utility>
 
 namespace metricalign
 {
@@ -11,10 +13,13 @@ namespace
 {
 
 /// A polygonal face, as local or global vertex ids, outward for a positive cell.
+/// Most vertices of one face (a polyhedron's faces may be large polygons).
+constexpr int kMaxFaceVertices = 32;
+
 struct Polygon
 {
   int size = 0;
-  std::array<int, 6> v{};
+  std::array<int, kMaxFaceVertices> v{};
 };
 
 /// Topological dimension of a VTK cell type, -1 when unknown (values from vtkCellType.h).
@@ -199,13 +204,13 @@ std::vector<Polygon> localFaces(unsigned char type)
   return faces;
 }
 
-/// Maps a local face to global ids, dropping repeated consecutive ids (collapsed cells).
-Polygon globalFace(const Polygon& local, const std::vector<int>& ids)
+/// Drops repeated consecutive ids (collapsed cells), across the wrap too.
+Polygon withoutRepeats(const Polygon& f)
 {
   Polygon g;
-  for (int k = 0; k < local.size; ++k)
+  for (int k = 0; k < f.size; ++k)
   {
-    const int id = ids[static_cast<std::size_t>(local.v[static_cast<std::size_t>(k)])];
+    const int id = f.v[static_cast<std::size_t>(k)];
     if (g.size == 0 || g.v[static_cast<std::size_t>(g.size - 1)] != id)
     {
       g.v[static_cast<std::size_t>(g.size++)] = id;
@@ -216,6 +221,84 @@ Polygon globalFace(const Polygon& local, const std::vector<int>& ids)
     --g.size;
   }
   return g;
+}
+
+/// Maps a local face to global ids, dropping repeated consecutive ids (collapsed cells).
+Polygon globalFace(const Polygon& local, const std::vector<int>& ids)
+{
+  Polygon g;
+  g.size = local.size;
+  for (int k = 0; k < local.size; ++k)
+  {
+    g.v[static_cast<std::size_t>(k)] =
+      ids[static_cast<std::size_t>(local.v[static_cast<std::size_t>(k)])];
+  }
+  return withoutRepeats(g);
+}
+
+/// Reverses faces so that every edge shared by two faces is traversed both ways (one
+/// orientation for the whole closed surface), by a walk over the faces from the first. Faces
+/// an edge joins to more than one other face keep their order: such a cell then splits badly
+/// and is reported as such.
+void orientAlike(std::vector<Polygon>& faces)
+{
+  // Each face's directed edges, keyed by their undirected ends.
+  std::map<std::pair<int, int>, std::vector<std::pair<int, bool>>> edgeFaces;
+  for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+  {
+    const Polygon& p = faces[static_cast<std::size_t>(f)];
+    for (int k = 0; k < p.size; ++k)
+    {
+      const int a = p.v[static_cast<std::size_t>(k)];
+      const int b = p.v[static_cast<std::size_t>((k + 1) % p.size)];
+      edgeFaces[{ std::min(a, b), std::max(a, b) }].push_back({ f, a < b });
+    }
+  }
+  std::vector<char> seen(faces.size(), 0), flipped(faces.size(), 0);
+  std::vector<int> queue;
+  for (int start = 0; start < static_cast<int>(faces.size()); ++start)
+  {
+    if (seen[static_cast<std::size_t>(start)])
+    {
+      continue;
+    }
+    seen[static_cast<std::size_t>(start)] = 1;
+    queue.assign(1, start);
+    for (std::size_t q = 0; q < queue.size(); ++q)
+    {
+      const int f = queue[q];
+      const Polygon& p = faces[static_cast<std::size_t>(f)];
+      for (int k = 0; k < p.size; ++k)
+      {
+        const int a = p.v[static_cast<std::size_t>(k)];
+        const int b = p.v[static_cast<std::size_t>((k + 1) % p.size)];
+        const auto& sharing = edgeFaces[{ std::min(a, b), std::max(a, b) }];
+        if (sharing.size() != 2)
+        {
+          continue;
+        }
+        // Direction of this edge in f as it will end up (a < b, flipped if f is).
+        const bool forward = (a < b) != (flipped[static_cast<std::size_t>(f)] != 0);
+        for (const auto& [g, gForward] : sharing)
+        {
+          if (g == f || seen[static_cast<std::size_t>(g)])
+          {
+            continue;
+          }
+          seen[static_cast<std::size_t>(g)] = 1;
+          flipped[static_cast<std::size_t>(g)] = gForward == forward ? 1 : 0;
+          queue.push_back(g);
+        }
+      }
+    }
+  }
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (flipped[f])
+    {
+      std::reverse(faces[f].v.begin(), faces[f].v.begin() + faces[f].size);
+    }
+  }
 }
 
 bool contains(const Polygon& f, int id)
@@ -297,6 +380,60 @@ public:
     {
       faces_.push_back(globalFace(local, ids));
     }
+    splitFaces(ids, cell);
+  }
+
+  /// A polyhedron given by its faces (global ids, any orientation): the faces are oriented
+  /// alike across their shared edges first, then split as a cell (an inward-facing result is
+  /// re-oriented as for any inverted cell).
+  void splitPolyhedron(const std::vector<Polygon>& faces, std::int64_t cell)
+  {
+    faces_.clear();
+    std::vector<int> ids;
+    for (const Polygon& f : faces)
+    {
+      faces_.push_back(withoutRepeats(f));
+      ids.insert(ids.end(), f.v.begin(), f.v.begin() + f.size);
+    }
+    orientAlike(faces_);
+    // VTK fixes no orientation for a polyhedron's faces: outward is the way its volume is
+    // positive, not an inverted cell.
+    if (enclosedVolume(faces_) < 0.0)
+    {
+      for (Polygon& f : faces_)
+      {
+        std::reverse(f.v.begin(), f.v.begin() + f.size);
+      }
+    }
+    splitFaces(ids, cell);
+  }
+
+private:
+  /// Signed volume enclosed by the faces (divergence theorem over their fans, about the first
+  /// point for accuracy): positive when they face outward.
+  double enclosedVolume(const std::vector<Polygon>& faces) const
+  {
+    if (faces.empty() || faces.front().size == 0)
+    {
+      return 0.0;
+    }
+    const Vec3& o = points_[static_cast<std::size_t>(faces.front().v[0])];
+    double sixV = 0.0;
+    for (const Polygon& f : faces)
+    {
+      const Vec3 a = points_[static_cast<std::size_t>(f.v[0])] - o;
+      for (int k = 1; k + 1 < f.size; ++k)
+      {
+        const Vec3 b = points_[static_cast<std::size_t>(f.v[static_cast<std::size_t>(k)])] - o;
+        const Vec3 c = points_[static_cast<std::size_t>(f.v[static_cast<std::size_t>(k + 1)])] - o;
+        sixV += a.dot(b.cross(c));
+      }
+    }
+    return sixV / 6.0;
+  }
+
+  void splitFaces(const std::vector<int>& ids, std::int64_t cell)
+  {
     const double zeroVolume = zeroVolumeTolerance(ids);
     const int apex = *std::min_element(ids.begin(), ids.end());
     tets_.clear();
@@ -424,6 +561,50 @@ private:
   std::vector<double> volumes_;
 };
 
+/// The faces of polyhedron c from the face stream; false when the stream is malformed (out of
+/// range, a face of fewer than 3 or more than kMaxFaceVertices points, fewer than 4 faces).
+bool polyhedronFaces(
+  const CellArrays& cells, std::size_t c, std::size_t numPoints, std::vector<Polygon>& faces)
+{
+  faces.clear();
+  const std::int64_t location = cells.faceLocations[c];
+  const auto size = static_cast<std::int64_t>(cells.faceStreamSize);
+  if (location < 0 || location >= size)
+  {
+    return false;
+  }
+  std::int64_t at = location;
+  const std::int64_t count = cells.faceStream[at++];
+  if (count < 4)
+  {
+    return false;
+  }
+  for (std::int64_t f = 0; f < count; ++f)
+  {
+    if (at >= size)
+    {
+      return false;
+    }
+    const std::int64_t n = cells.faceStream[at++];
+    if (n < 3 || n > kMaxFaceVertices || at + n > size)
+    {
+      return false;
+    }
+    Polygon p;
+    for (std::int64_t k = 0; k < n; ++k)
+    {
+      const std::int64_t id = cells.faceStream[at++];
+      if (id < 0 || id >= static_cast<std::int64_t>(numPoints))
+      {
+        return false;
+      }
+      p.v[static_cast<std::size_t>(p.size++)] = static_cast<int>(id);
+    }
+    faces.push_back(p);
+  }
+  return true;
+}
+
 void appendCount(std::ostringstream& out, std::size_t n, const char* what)
 {
   if (n > 0)
@@ -478,6 +659,7 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   result.parentCell.reserve(expectedTets);
   CellSplitter splitter(points, result);
   std::vector<int> ids;
+  std::vector<Polygon> polyFaces;
   static constexpr std::array<int, 8> kHexFromVoxel{ { 0, 1, 3, 2, 4, 5, 7, 6 } };
   for (std::size_t c = 0; c < cells.numCells; ++c)
   {
@@ -486,6 +668,19 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
     if (dim >= 0 && dim < 3)
     {
       ++result.skippedCells;
+      continue;
+    }
+    if (type == kVtkPolyhedron && cells.faceStream && cells.faceLocations)
+    {
+      if (!polyhedronFaces(cells, c, points.size(), polyFaces))
+      {
+        if (malformed++ == 0)
+        {
+          errors << "polyhedron " << c << " has a malformed face list";
+        }
+        continue;
+      }
+      splitter.splitPolyhedron(polyFaces, static_cast<std::int64_t>(c));
       continue;
     }
     // A higher-order cell is meshed through its corners (its other nodes stay unused points).
@@ -532,7 +727,7 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   std::ostringstream summary;
   appendCount(summary, malformed, "malformed cells ignored");
   appendCount(summary, result.skippedCells, "non-3D cells skipped");
-  appendCount(summary, result.unsupportedCells, "unsupported 3D cells (polyhedra) ignored");
+  appendCount(summary, result.unsupportedCells, "unsupported 3D cells ignored");
   appendCount(summary, result.linearisedCells,
     "higher-order cells meshed through their corner points (curved edges and faces taken "
     "straight)");

@@ -42,7 +42,8 @@ enum VtkLinearCellType : unsigned char
   kVtkWedge = 13,
   kVtkPyramid = 14,
   kVtkPentagonalPrism = 15,
-  kVtkHexagonalPrism = 16
+  kVtkHexagonalPrism = 16,
+  kVtkPolyhedron = 42
 };
 
 /// \brief Cells in vtkCellArray layout: the ids of cell c are connectivity[offsets[c] ..
@@ -53,6 +54,12 @@ struct CellArrays
   const std::int64_t* connectivity;
   const unsigned char* types;
   std::size_t numCells;
+  /// Polyhedra (type 42), VTK's face-stream layout: for a cell c with faceLocations[c] >= 0,
+  /// faceStream[faceLocations[c]] is its face count, then each face as its point count and
+  /// ids. Null when the cells have no polyhedra.
+  const std::int64_t* faceStream = nullptr;
+  const std::int64_t* faceLocations = nullptr;
+  std::size_t faceStreamSize = 0;
 };
 
 /// \brief Output tets plus what happened to the input cells.
@@ -63,7 +70,7 @@ struct TetrahedralizeResult
   TetMesh mesh;
   std::vector<std::int64_t> parentCell; ///< input cell of each tet
   std::size_t skippedCells = 0;         ///< non-3D cells (vertices, lines, triangles, quads, ...)
-  std::size_t unsupportedCells = 0;     ///< 3D but neither linear nor higher-order (polyhedron)
+  std::size_t unsupportedCells = 0;     ///< 3D of no known kind (a polyhedron without its faces)
   std::size_t linearisedCells = 0; ///< higher-order cells (quadratic, Lagrange, Bezier) used by
                                    ///< their corner points: curved edges and faces made straight
   std::size_t degenerateTets = 0;  ///< zero-volume or repeated-vertex tets: dropped

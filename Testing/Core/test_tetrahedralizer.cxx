@@ -236,6 +236,93 @@ TEST(Tetrahedralizer, HigherOrderCellsAreMeshedThroughTheirCorners)
   }
 }
 
+// Polyhedral meshes (Fluent, STAR-CCM+ exports): a cube given as a polyhedron whose faces come
+// in mixed orientations, next to a hexahedron sharing its face x = 1, and a pentagonal prism
+// given with every face inward; a face stream that runs out is reported as malformed.
+TEST(Tetrahedralizer, PolyhedraAreSplitThroughTheirFaces)
+{
+  std::vector<Vec3> points;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 3; ++i)
+        points.emplace_back(i, j, k);
+  auto id = [](int i, int j, int k) { return static_cast<std::int64_t>(i + 3 * (j + 2 * k)); };
+  CellList cells;
+  std::vector<std::int64_t> stream, locations;
+  auto addPolyhedron = [&](const std::vector<std::vector<std::int64_t>>& faces)
+  {
+    locations.push_back(static_cast<std::int64_t>(stream.size()));
+    stream.push_back(static_cast<std::int64_t>(faces.size()));
+    std::vector<std::int64_t> all;
+    for (const auto& f : faces)
+    {
+      stream.push_back(static_cast<std::int64_t>(f.size()));
+      stream.insert(stream.end(), f.begin(), f.end());
+      all.insert(all.end(), f.begin(), f.end());
+    }
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
+    cells.add(kVtkPolyhedron, all);
+  };
+  // Cube [0,1]^3: bottom outward, top inward, sides mixed.
+  addPolyhedron({ { id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0) },
+    { id(0, 0, 1), id(0, 1, 1), id(1, 1, 1), id(1, 0, 1) },
+    { id(0, 0, 0), id(1, 0, 0), id(1, 0, 1), id(0, 0, 1) },
+    { id(0, 1, 0), id(1, 1, 0), id(1, 1, 1), id(0, 1, 1) },
+    { id(0, 0, 0), id(0, 0, 1), id(0, 1, 1), id(0, 1, 0) },
+    { id(1, 0, 0), id(1, 0, 1), id(1, 1, 1), id(1, 1, 0) } });
+  // Cube [1,2] x [0,1]^2 as a VTK hexahedron.
+  locations.push_back(-1);
+  cells.add(kVtkHexahedron,
+    { id(1, 0, 0), id(2, 0, 0), id(2, 1, 0), id(1, 1, 0), id(1, 0, 1), id(2, 0, 1), id(2, 1, 1),
+      id(1, 1, 1) });
+  // Pentagonal prism over z in [2, 3] (its own points), every face inward.
+  const std::int64_t base = static_cast<std::int64_t>(points.size());
+  for (int level = 0; level < 2; ++level)
+  {
+    for (int k = 0; k < 5; ++k)
+    {
+      const double a = 2.0 * M_PI * k / 5.0;
+      points.emplace_back(std::cos(a), std::sin(a), 2.0 + level);
+    }
+  }
+  std::vector<std::vector<std::int64_t>> prism{ { base + 0, base + 1, base + 2, base + 3,
+                                                  base + 4 },
+    { base + 9, base + 8, base + 7, base + 6, base + 5 } };
+  for (int k = 0; k < 5; ++k)
+  {
+    const std::int64_t a = base + k, b = base + (k + 1) % 5;
+    prism.push_back({ a, a + 5, b + 5, b });
+  }
+  addPolyhedron(prism);
+  CellArrays arrays = cells.arrays();
+  arrays.faceStream = stream.data();
+  arrays.faceLocations = locations.data();
+  arrays.faceStreamSize = stream.size();
+  const TetrahedralizeResult r = tetrahedralizeCells(points, arrays);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.unsupportedCells, 0u);
+  EXPECT_EQ(r.badCells, 0u);
+  EXPECT_EQ(r.invertedCells, 0u) << "inward faces of a polyhedron do not make it inverted";
+  const MeshCheck c = checkMesh(r.mesh); // conforming across the shared face x = 1
+  const double pentagon = 2.5 * std::sin(2.0 * M_PI / 5.0);
+  EXPECT_NEAR(c.volume, 2.0 + pentagon, 1e-12);
+  EXPECT_EQ(c.boundaryFaces, 20u + 2u * 3u + 5u * 2u); // two cubes' outside, the prism's
+
+  // A polyhedron whose stream claims more faces than it has is malformed input.
+  locations.push_back(static_cast<std::int64_t>(stream.size()));
+  stream.insert(stream.end(), { 9, 3, id(0, 0, 0), id(1, 0, 0), id(0, 1, 0) });
+  cells.add(kVtkPolyhedron, { id(0, 0, 0), id(1, 0, 0), id(0, 1, 0) });
+  arrays = cells.arrays();
+  arrays.faceStream = stream.data();
+  arrays.faceLocations = locations.data();
+  arrays.faceStreamSize = stream.size();
+  const TetrahedralizeResult bad = tetrahedralizeCells(points, arrays);
+  EXPECT_FALSE(bad.ok);
+  EXPECT_NE(bad.message.find("polyhedron 3 has a malformed face list"), std::string::npos)
+    << bad.message;
+}
+
 TEST(Tetrahedralizer, HexGridConformsForAnyLabelling)
 {
   const int n = 3;
