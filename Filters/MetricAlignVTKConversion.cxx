@@ -5,12 +5,14 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -26,22 +28,36 @@ namespace metricalign
 {
 
 vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
-  const char* selectedName, std::string& message)
+  const char* selectedName, std::string& message, bool* cellData)
 {
   const bool named = selectedName && *selectedName;
+  if (cellData)
+  {
+    *cellData = false;
+  }
   if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
+    if (cellData && association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    {
+      *cellData = true;
+      return selected;
+    }
     message = std::string("the metric array '") + (selected->GetName() ? selected->GetName() : "") +
-      "' is cell data; the metric must be point data (apply Cell Data to Point Data first)";
+      "' is not point data; the metric must be point (or cell) data";
     return nullptr;
   }
   if (selected)
   {
     return selected;
   }
+  if (named && cellData && input->GetCellData()->GetArray(selectedName))
+  {
+    *cellData = true;
+    return input->GetCellData()->GetArray(selectedName);
+  }
   if (named)
   {
-    message = std::string("no point array named '") + selectedName + "' (the metric)";
+    message = std::string("no point or cell array named '") + selectedName + "' (the metric)";
     return nullptr;
   }
   vtkDataArray* fallback = input->GetPointData()->GetTensors();
@@ -65,8 +81,9 @@ bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association
     ? selection->Get(vtkDataObject::FIELD_NAME())
     : nullptr;
   std::string message;
+  bool cellData = false;
   vtkDataArray* metricArray =
-    resolveMetricArray(input, selected, association, selectedName, message);
+    resolveMetricArray(input, selected, association, selectedName, message, &cellData);
   if (!metricArray)
   {
     error = message + ".";
@@ -80,7 +97,57 @@ bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association
     return false;
   }
   warning = message;
+  if (cellData)
+  {
+    metrics = cellMetricsAtPoints(input, metrics);
+    warning += std::string(warning.empty() ? "" : "; ") + "the metric '" +
+      (metricArray->GetName() ? metricArray->GetName() : "") +
+      "' is cell data: each point takes the log-Euclidean mean of its cells' metrics";
+  }
   return true;
+}
+
+std::vector<Metric> cellMetricsAtPoints(vtkDataSet* input, const std::vector<Metric>& cellMetrics)
+{
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  std::vector<Metric> logSum(static_cast<std::size_t>(numPoints), Metric(0, 0, 0, 0, 0, 0));
+  std::vector<int> count(static_cast<std::size_t>(numPoints), 0);
+  Metric globalLog(0, 0, 0, 0, 0, 0);
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const Metric logM = logOf(cellMetrics[static_cast<std::size_t>(c)]);
+    for (int k = 0; k < 6; ++k)
+    {
+      globalLog[k] += logM[k] / static_cast<double>(input->GetNumberOfCells());
+    }
+    input->GetCellPoints(c, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      const auto p = static_cast<std::size_t>(ids->GetId(i));
+      for (int k = 0; k < 6; ++k)
+      {
+        logSum[p][k] += logM[k];
+      }
+      ++count[p];
+    }
+  }
+  // Points of no cell are never meshed; they take the domain's mean so that no check reads a
+  // stray size from them.
+  std::vector<Metric> metrics(static_cast<std::size_t>(numPoints));
+  for (std::size_t p = 0; p < metrics.size(); ++p)
+  {
+    Metric mean = globalLog;
+    if (count[p] > 0)
+    {
+      for (int k = 0; k < 6; ++k)
+      {
+        mean[k] = logSum[p][k] / count[p];
+      }
+    }
+    metrics[p] = expOf(mean);
+  }
+  return metrics;
 }
 
 bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,

@@ -24,20 +24,26 @@ class vtkUnstructuredGrid;
 namespace metricalign
 {
 
-/// The metric point array: the selected one (`selected`, found with `association`), or, when no
+/// The metric array: the selected one (`selected`, found with `association`), or, when no
 /// name was selected, the active point tensors and then a point array named "Metric" (ParaView
-/// proxies can hold an empty selection made before their input had data). Returns nullptr with
-/// a user-facing message when there is none or it is not point data.
+/// proxies can hold an empty selection made before their input had data). With `cellData`
+/// given, a selected cell array is accepted too (and *cellData set). Returns nullptr with a
+/// user-facing message when there is none or it is neither point nor accepted cell data.
 vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
-  const char* selectedName, std::string& message);
+  const char* selectedName, std::string& message, bool* cellData = nullptr);
 
-/// Everything a filter does to obtain its metric: resolve the array (resolveMetricArray, the
-/// name taken from `selection`, the algorithm's input-array information), then validate and
-/// convert it (repair = clamp eigenvalues). Returns false with the user-facing error; `warning`
-/// gets notes such as repaired tensors.
+/// Everything a filter does to obtain its point metrics: resolve the array (resolveMetricArray,
+/// the name taken from `selection`, the algorithm's input-array information), then validate
+/// and convert it (repair = clamp eigenvalues); a cell-data metric (a solver's per-cell
+/// metric) is carried to the points by cellMetricsAtPoints. Returns false with the user-facing
+/// error; `warning` gets notes such as repaired tensors or the cell-to-point averaging.
 bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association,
   vtkInformation* selection, bool repair, std::vector<Metric>& metrics, std::string& error,
   std::string& warning);
+
+/// The log-Euclidean mean at each point of the metrics of the cells around it (one metric per
+/// cell); a point of no cell gets the mean over all cells.
+std::vector<Metric> cellMetricsAtPoints(vtkDataSet* input, const std::vector<Metric>& cellMetrics);
 
 /// Reads a 6- or 9-component point tensor array (float or double) into validated metrics.
 /// Returns false with a message naming the first offending point on bad input.
@@ -48,14 +54,16 @@ bool toCoreMetrics(vtkDataArray* array, const MetricValidationOptions& options,
 vtkSmartPointer<vtkDoubleArray> toVTKMetrics(const std::vector<Metric>& metrics, const char* name);
 
 /// 9-component array of M^(-1/2) (Tensor Glyph draws the unit ball of M with it).
-vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(const std::vector<Metric>& metrics, const char* name);
+vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(
+  const std::vector<Metric>& metrics, const char* name);
 
 std::vector<Vec3> toCorePoints(vtkPoints* points);
 
 /// Every cell of the grid, tetrahedralised conformingly (see CellTetrahedralizer). With
 /// `canonical` (one id per point, e.g. WeldResult::canonical), cells are read through it, so
 /// cells carrying their own copies of shared points become one conforming mesh.
-TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vector<int>* canonical = nullptr);
+TetrahedralizeResult toCoreTetrahedra(
+  vtkUnstructuredGrid* grid, const std::vector<int>* canonical = nullptr);
 
 /// A tetrahedral grid from Core points and tets.
 vtkSmartPointer<vtkUnstructuredGrid> toVTKTetGrid(

@@ -29,7 +29,7 @@
           <DataType value="vtkUnstructuredGrid"/>
           <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <InputArrayDomain name="input_array" attribute_type="any"/>
         <Documentation>
           The background mesh: linear 3D cells with a metric point tensor array. A multiblock
           input (multi-zone solver output) is meshed as one domain: its blocks with 3D cells are
@@ -46,8 +46,10 @@
           </RequiredProperties>
         </ArrayListDomain>
         <Documentation>
-          The metric point array: 6 components (XX, YY, ZZ, XY, YZ, XZ) or 9. Default: the active
-          point tensors.
+          The metric point array: 6 components (XX, YY, ZZ, XY, YZ, XZ) or 9. A cell array (a
+          solver's per-cell metric) is taken to the points first, each point getting the
+          log-Euclidean mean of its cells' metrics (with a warning). Default: the active point
+          tensors.
         </Documentation>
       </StringVectorProperty>
       <IntVectorProperty name="Placement" label="Placement" command="SetPlacement"

@@ -29,7 +29,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkUnstructuredGrid"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point"/>
+        <InputArrayDomain name="input_array" attribute_type="any"/>
         <Documentation>A tetrahedral unstructured grid with a metric point tensor array.</Documentation>
       </InputProperty>
       <StringVectorProperty name="Metric" label="Metric" command="SetInputArrayToProcess"
@@ -41,7 +41,9 @@
         </ArrayListDomain>
         <Documentation>
           The metric point array: 6 components (XX, YY, ZZ, XY, YZ, XZ) or 9 (a symmetric 3x3
-          matrix, row major). Default: the active point tensors.
+          matrix, row major). A cell array is taken to the points first, each point getting the
+          log-Euclidean mean of its cells' metrics (with a warning). Default: the active point
+          tensors.
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="AlignedAngle" label="Aligned Angle" command="SetAlignedAngle"

@@ -77,12 +77,7 @@ three.Fill(1.0)
 g.GetPointData().AddArray(three)
 case("3-component metric", g, error=["component", "6", "9"], Metric=["POINTS", "Bad"])
 
-g = box()
-cell_metric = numpy_to_vtk(np.tile([16.0, 16.0, 16.0, 0.0, 0.0, 0.0], (g.GetNumberOfCells(), 1)), deep=1)
-cell_metric.SetName("CellMetric")
-g.GetCellData().AddArray(cell_metric)
-g.GetPointData().RemoveArray("Metric")
-case("cell-data metric", g, error=["cell"], Metric=["CELLS", "CellMetric"])
+# (A cell-data metric is accepted: test_mesher_cell_metric.py.)
 
 for label, value in [("NaN", float("nan")), ("Inf", float("inf"))]:
     g = box()

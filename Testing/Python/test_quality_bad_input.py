@@ -59,16 +59,24 @@ bad.Fill(1.0)
 g.GetPointData().AddArray(bad)
 run(g, expect_error="3 components", Metric=["POINTS", "Bad"])
 
-# Cell-data tensor.
+# Cell-data tensor: taken to the points (log-Euclidean mean of the cells around each), with a
+# warning; a uniform one gives the same measures as the same metric on the points.
 g = lattice()
+pointMetric = g.GetPointData().GetArray("Metric").GetTuple(0)
 cellMetric = vtkDoubleArray()
 cellMetric.SetName("CellMetric")
 cellMetric.SetNumberOfComponents(6)
 for _ in range(g.GetNumberOfCells()):
-    cellMetric.InsertNextTuple([1, 1, 1, 0, 0, 0])
+    cellMetric.InsertNextTuple(pointMetric)
 g.GetCellData().AddArray(cellMetric)
+on_points = run(g, Metric=["POINTS", "Metric"])
 g.GetPointData().RemoveArray("Metric")
-run(g, expect_error="cell data", Metric=["CELLS", "CellMetric"])
+on_cells = run(g, expect_warning="cell data", Metric=["CELLS", "CellMetric"])
+qp, qc = (o.GetCellData().GetArray("MetricQuality") for o in (on_points, on_cells))
+T.check(qc is not None and qc.GetNumberOfTuples() == qp.GetNumberOfTuples(),
+        "cell-data metric: no MetricQuality")
+worst = max(abs(qc.GetValue(i) - qp.GetValue(i)) for i in range(qp.GetNumberOfTuples()))
+T.check(worst < 1e-9, "cell-data metric: quality differs from the point metric's by %.3g" % worst)
 
 # NaN and Inf.
 for bad_value in [float("nan"), float("inf")]:
