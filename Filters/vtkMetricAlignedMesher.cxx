@@ -205,13 +205,20 @@ int vtkMetricAlignedMesher::RequestData(
   metricalign::MergedBlocks blocks;
   if (auto* composite = vtkCompositeDataSet::GetData(inputVector[0], 0))
   {
-    blocks = metricalign::mergeVolumeBlocks(composite, this->RegionArrayName);
+    blocks = metricalign::mergeVolumeBlocks(
+      composite, this->RegionArrayName, this->BoundaryRegionArrayName);
     piece = blocks.grid;
     if (blocks.skippedBlocks > 0)
     {
       vtkWarningMacro(<< blocks.skippedBlocks
-                      << " input blocks have no 3D cells (surfaces, lines or points) and were "
-                         "left out of the domain.");
+                      << " input blocks have neither 3D cells nor faces (lines or points) and "
+                         "were left out.");
+    }
+    if (blocks.unmatchedFaces > 0)
+    {
+      vtkWarningMacro(<< blocks.unmatchedFaces
+                      << " faces of the boundary-patch blocks have a point that no volume block "
+                         "has; they were left out of the boundary regions.");
     }
   }
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);

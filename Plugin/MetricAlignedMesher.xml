@@ -34,8 +34,10 @@
           The background mesh: linear 3D cells with a metric point tensor array. A multiblock
           input (multi-zone solver output) is meshed as one domain: its blocks with 3D cells are
           appended with their shared points merged, each block becoming a region whose
-          interfaces are kept (unless every block carries the Region Array), and blocks without
-          3D cells (boundary patches) are left out with a warning.
+          interfaces are kept (unless every block carries the Region Array); blocks of
+          triangles and quads (boundary patches) become boundary regions of output 1 (their own
+          Boundary Region Array values when every patch has them, else the patch's ordinal);
+          blocks of lines or points are left out with a warning.
         </Documentation>
       </InputProperty>
       <StringVectorProperty name="Metric" label="Metric" command="SetInputArrayToProcess"

@@ -1,13 +1,14 @@
 """Metric Aligned Mesher on a composite input (multi-zone solver output): the blocks with 3D
 cells are meshed as one domain, one conforming grid, each block a region whose interfaces are
-kept; blocks without 3D cells are left out with a warning; blocks that all carry the region
-array keep its values. Without this, ParaView ran the mesher per block and returned blocks
+kept; blocks of faces (a reader's boundary patches) become boundary regions of the output;
+blocks of lines or points are left out with a warning; blocks that all carry the region array
+keep its values. Without this, ParaView ran the mesher per block and returned blocks
 meshed apart, not conforming where they touch. Metric Transfer Fields takes a multiblock Source
 as one field."""
 import numpy as np
 from paraview import simple
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 
@@ -61,11 +62,25 @@ def centroids_x(mesh):
 reference = C.Reference(grid, SIDE ** 3)
 options = dict(Metric=["POINTS", "Metric"], Placement="Standard", MaximumIterations=5)
 
-# Two zones and a surface block (as a reader's boundary patches come).
+# Two zones, a patch block (the wall x = 0, as a reader's boundary patches come) and a block
+# of one line.
 surface = vtkGeometryFilter()
 surface.SetInputData(half(True))
 surface.Update()
-run = C.run_mesher(blocks(half(True), half(False), surface.GetOutput()), **options)
+wall = vtkPolyData()
+wall.SetPoints(surface.GetOutput().GetPoints())
+wall_faces = vtkCellArray()
+for c in range(surface.GetOutput().GetNumberOfCells()):
+    cell = surface.GetOutput().GetCell(c)
+    if max(abs(cell.GetPoints().GetPoint(i)[0]) for i in range(cell.GetNumberOfPoints())) < 1e-12:
+        wall_faces.InsertNextCell(cell.GetPointIds())
+wall.SetPolys(wall_faces)
+line = vtkPolyData()
+line.SetPoints(surface.GetOutput().GetPoints())
+line_cells = vtkCellArray()
+line_cells.InsertNextCell(2, [0, 1])
+line.SetLines(line_cells)
+run = C.run_mesher(blocks(half(True), half(False), wall, line), **options)
 T.check(not run.errors, "errors: %s" % run.errors)
 C.report(C.validate(run.mesh, reference, "two zones", check_summary=False), T.fail)
 region = run.mesh.GetCellData().GetArray("RegionId")
@@ -76,7 +91,17 @@ x = centroids_x(run.mesh)
 T.check(np.all(x[values == 0] < SIDE / 2) and np.all(x[values == 1] > SIDE / 2),
         "the zones' interface x = %.2f was not kept" % (SIDE / 2))
 T.check(any("left out" in w for w in run.warnings),
-        "no warning about the surface block: %s" % run.warnings)
+        "no warning about the block of lines: %s" % run.warnings)
+# The patch is boundary region 0 of the output; the rest of the boundary is not.
+tags = run.boundary.GetCellData().GetArray("BoundaryRegion")
+T.check(tags is not None, "no BoundaryRegion on the output boundary")
+on_wall, elsewhere = set(), set()
+for c in range(run.boundary.GetNumberOfCells()):
+    cell = run.boundary.GetCell(c)
+    xs = [cell.GetPoints().GetPoint(i)[0] for i in range(cell.GetNumberOfPoints())]
+    (on_wall if max(abs(x) for x in xs) < 1e-12 else elsewhere).add(int(tags.GetValue(c)))
+T.check(on_wall == {0}, "the wall patch's faces carry %s, expected {0}" % on_wall)
+T.check(0 not in elsewhere, "faces off the wall carry the wall's region 0")
 
 # Zones that carry their own region ids keep them (here one region: the interface may go).
 run = C.run_mesher(blocks(half(True, 7), half(False, 7)), **options)
