@@ -11,13 +11,11 @@
 #include "vtkIdList.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <array>
 #include <cmath>
-#include <string>
 #include <vector>
 
 namespace metricalign
@@ -67,13 +65,20 @@ bool hasFaceCells(vtkDataSet* block)
   return false;
 }
 
-/// The volume grid with the patches' triangles and quads added as cells on its own points
-/// (found within 1e-10 of the bounding-box diagonal; faces with a point not found are left
-/// out), `boundaryArray` giving each its patch: the block's own array when every patch has one,
-/// else the patch's ordinal. The volume cells get -1 there, the faces -1 in every other cell
-/// array (their values are never read: only 3D cells are meshed and transferred).
-vtkSmartPointer<vtkUnstructuredGrid> withPatchFaces(vtkUnstructuredGrid* volume,
-  const std::vector<vtkDataSet*>& patches, const char* boundaryArray, MergedBlocks& merged)
+/// A patch face on the volume's points.
+struct PatchFace
+{
+  int type; ///< VTK_TRIANGLE or VTK_QUAD
+  std::array<vtkIdType, 4> ids;
+  int tag;
+};
+
+/// The patches' triangles and quads on the volume's points (found within 1e-10 of the
+/// bounding-box diagonal; a face with a point not found is left out and counted), each tagged
+/// with the patch's own `boundaryArray` value when every patch has that array, else with the
+/// patch's ordinal.
+std::vector<PatchFace> matchPatchFaces(vtkUnstructuredGrid* volume,
+  const std::vector<vtkDataSet*>& patches, const char* boundaryArray, std::size_t& unmatched)
 {
   bool allTagged = true;
   for (vtkDataSet* patch : patches)
@@ -84,13 +89,7 @@ vtkSmartPointer<vtkUnstructuredGrid> withPatchFaces(vtkUnstructuredGrid* volume,
   locator->SetDataSet(volume);
   locator->BuildLocator();
   const double tolerance = 1e-10 * std::sqrt(volume->GetLength2());
-  struct Face
-  {
-    int type;
-    std::array<vtkIdType, 4> ids;
-    int tag;
-  };
-  std::vector<Face> faces;
+  std::vector<PatchFace> faces;
   vtkNew<vtkIdList> pointIds;
   for (std::size_t k = 0; k < patches.size(); ++k)
   {
@@ -105,7 +104,7 @@ vtkSmartPointer<vtkUnstructuredGrid> withPatchFaces(vtkUnstructuredGrid* volume,
       {
         continue;
       }
-      Face f{ n == 3 ? VTK_TRIANGLE : VTK_QUAD, {},
+      PatchFace f{ n == 3 ? VTK_TRIANGLE : VTK_QUAD, {},
         tags ? static_cast<int>(tags->GetComponent(c, 0)) : static_cast<int>(k) };
       bool found = true;
       for (vtkIdType i = 0; i < n && found; ++i)
@@ -113,9 +112,9 @@ vtkSmartPointer<vtkUnstructuredGrid> withPatchFaces(vtkUnstructuredGrid* volume,
         double x[3];
         patch->GetPoint(pointIds->GetId(i), x);
         double d2 = 0.0;
-        const vtkIdType id = locator->FindClosestPointWithinRadius(tolerance, x, d2);
-        found = id >= 0;
-        f.ids[static_cast<std::size_t>(i)] = id;
+        f.ids[static_cast<std::size_t>(i)] =
+          locator->FindClosestPointWithinRadius(tolerance, x, d2);
+        found = f.ids[static_cast<std::size_t>(i)] >= 0;
       }
       if (found)
       {
@@ -123,59 +122,50 @@ vtkSmartPointer<vtkUnstructuredGrid> withPatchFaces(vtkUnstructuredGrid* volume,
       }
       else
       {
-        ++merged.unmatchedFaces;
+        ++unmatched;
       }
     }
   }
-  merged.patchBlocks = static_cast<int>(patches.size());
+  return faces;
+}
+
+/// A copy of the volume grid (polyhedra keep their faces) with the faces appended as cells:
+/// `boundaryArray` is -1 on the volume cells and each face's tag on the faces; every other
+/// cell array gets -1 on the faces (never read: only 3D cells are meshed and transferred).
+vtkSmartPointer<vtkUnstructuredGrid> withFaces(
+  vtkUnstructuredGrid* volume, const std::vector<PatchFace>& faces, const char* boundaryArray)
+{
   auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->SetPoints(volume->GetPoints());
-  grid->GetPointData()->ShallowCopy(volume->GetPointData());
+  grid->DeepCopy(volume);
+  grid->GetCellData()->RemoveArray(boundaryArray);
   const vtkIdType numVolume = volume->GetNumberOfCells();
-  grid->Allocate(numVolume + static_cast<vtkIdType>(faces.size()));
-  for (vtkIdType c = 0; c < numVolume; ++c)
-  {
-    volume->GetCellPoints(c, pointIds);
-    grid->InsertNextCell(volume->GetCellType(c), pointIds);
-  }
-  for (const Face& f : faces)
+  for (const PatchFace& f : faces)
   {
     grid->InsertNextCell(f.type, f.type == VTK_TRIANGLE ? 3 : 4, f.ids.data());
   }
-  // Cell arrays: the volume's, padded with -1 for the faces; then the patch ids.
-  vtkCellData* from = volume->GetCellData();
-  for (int a = 0; a < from->GetNumberOfArrays(); ++a)
+  vtkCellData* cellData = grid->GetCellData();
+  for (int a = 0; a < cellData->GetNumberOfArrays(); ++a)
   {
-    vtkDataArray* array = from->GetArray(a);
-    if (!array || (array->GetName() && std::string(array->GetName()) == boundaryArray))
+    if (vtkDataArray* array = cellData->GetArray(a))
     {
-      continue;
-    }
-    vtkSmartPointer<vtkDataArray> padded;
-    padded.TakeReference(array->NewInstance());
-    padded->DeepCopy(array);
-    padded->Resize(numVolume + static_cast<vtkIdType>(faces.size()));
-    for (std::size_t k = 0; k < faces.size(); ++k)
-    {
-      for (int j = 0; j < padded->GetNumberOfComponents(); ++j)
+      for (std::size_t k = 0; k < faces.size(); ++k)
       {
-        padded->InsertComponent(numVolume + static_cast<vtkIdType>(k), j, -1.0);
+        for (int j = 0; j < array->GetNumberOfComponents(); ++j)
+        {
+          array->InsertComponent(numVolume + static_cast<vtkIdType>(k), j, -1.0);
+        }
       }
     }
-    grid->GetCellData()->AddArray(padded);
   }
   vtkNew<vtkIntArray> boundary;
   boundary->SetName(boundaryArray);
   boundary->SetNumberOfTuples(numVolume + static_cast<vtkIdType>(faces.size()));
-  for (vtkIdType c = 0; c < numVolume; ++c)
-  {
-    boundary->SetValue(c, -1);
-  }
+  boundary->FillValue(-1);
   for (std::size_t k = 0; k < faces.size(); ++k)
   {
     boundary->SetValue(numVolume + static_cast<vtkIdType>(k), faces[k].tag);
   }
-  grid->GetCellData()->AddArray(boundary);
+  cellData->AddArray(boundary);
   return grid;
 }
 
@@ -243,7 +233,10 @@ MergedBlocks mergeVolumeBlocks(
   merged.grid->ShallowCopy(append->GetOutput());
   if (!patches.empty())
   {
-    merged.grid = withPatchFaces(merged.grid, patches, boundaryArray, merged);
+    merged.patchBlocks = static_cast<int>(patches.size());
+    const std::vector<PatchFace> faces =
+      matchPatchFaces(merged.grid, patches, boundaryArray, merged.unmatchedFaces);
+    merged.grid = withFaces(merged.grid, faces, boundaryArray);
   }
   return merged;
 }
