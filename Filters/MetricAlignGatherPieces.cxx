@@ -2,6 +2,7 @@
 
 #include "vtkAppendFilter.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkExtractCells.h"
 #include "vtkIdList.h"
@@ -49,6 +50,43 @@ vtkSmartPointer<vtkUnstructuredGrid> ownedCells(vtkUnstructuredGrid* piece)
   owned->GetPointData()->RemoveArray(vtkDataSetAttributes::GhostArrayName());
   return owned;
 }
+/// Gives every grid the data arrays (of `attributesOf(grid)`) that some grid has, filled with
+/// -1 where missing (the ids' "none"), so that appending them keeps every array.
+template <class Attributes>
+void padMissingArrays(const std::vector<vtkUnstructuredGrid*>& grids, Attributes attributesOf)
+{
+  for (vtkUnstructuredGrid* from : grids)
+  {
+    vtkDataSetAttributes* source = attributesOf(from);
+    for (int a = 0; a < source->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* array = source->GetArray(a);
+      if (!array || !array->GetName())
+      {
+        continue;
+      }
+      for (vtkUnstructuredGrid* to : grids)
+      {
+        vtkDataSetAttributes* target = attributesOf(to);
+        if (target->GetArray(array->GetName()))
+        {
+          continue;
+        }
+        vtkSmartPointer<vtkDataArray> filled;
+        filled.TakeReference(array->NewInstance());
+        filled->SetName(array->GetName());
+        filled->SetNumberOfComponents(array->GetNumberOfComponents());
+        filled->SetNumberOfTuples(
+          target == to->GetCellData() ? to->GetNumberOfCells() : to->GetNumberOfPoints());
+        for (int j = 0; j < filled->GetNumberOfComponents(); ++j)
+        {
+          filled->FillComponent(j, -1.0);
+        }
+        target->AddArray(filled);
+      }
+    }
+  }
+}
 } // namespace
 
 vtkSmartPointer<vtkUnstructuredGrid> gatherPieces(vtkUnstructuredGrid* piece, GatherTo to)
@@ -73,17 +111,26 @@ vtkSmartPointer<vtkUnstructuredGrid> gatherPieces(vtkUnstructuredGrid* piece, Ga
   {
     return nullptr;
   }
-  vtkNew<vtkAppendFilter> append;
-  // Pieces of one grid repeat their shared points exactly: merged, they join the pieces.
-  append->MergePointsOn();
-  append->SetTolerance(0.0);
+  std::vector<vtkUnstructuredGrid*> grids;
   for (const auto& p : pieces)
   {
     auto* grid = vtkUnstructuredGrid::SafeDownCast(p);
     if (grid && grid->GetNumberOfCells() > 0)
     {
-      append->AddInputData(grid);
+      grids.push_back(grid);
     }
+  }
+  // The append keeps only the arrays that every piece has: a piece without boundary patches
+  // (no BoundaryRegion) would drop them for all.
+  padMissingArrays(grids, [](vtkUnstructuredGrid* g) { return g->GetCellData(); });
+  padMissingArrays(grids, [](vtkUnstructuredGrid* g) { return g->GetPointData(); });
+  vtkNew<vtkAppendFilter> append;
+  // Pieces of one grid repeat their shared points exactly: merged, they join the pieces.
+  append->MergePointsOn();
+  append->SetTolerance(0.0);
+  for (vtkUnstructuredGrid* grid : grids)
+  {
+    append->AddInputData(grid);
   }
   auto whole = vtkSmartPointer<vtkUnstructuredGrid>::New();
   if (append->GetNumberOfInputConnections(0) > 0)

@@ -9,7 +9,10 @@ import tempfile
 from paraview import servermanager, simple
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList
 from vtkmodules.vtkFiltersCore import vtkExtractCells
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataWriter, vtkXMLUnstructuredGridReader,
+                                 vtkXMLUnstructuredGridWriter)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mesher_checks as C  # noqa: E402
@@ -82,7 +85,52 @@ ghost_mesh = servermanager.Fetch(simple.MetricAlignedMesher(
     Input=ghosted, Metric=["POINTS", "Metric"], Placement="Standard", MaximumIterations=5,
     TransferFields=0))
 
+# A multiblock split over the ranks: one rank reads a zone and the wall patch x = 0, the other
+# the other zone. The wall must stay boundary region 0 although one rank has no patch (the
+# gather keeps the arrays that only some pieces have).
+surface = vtkGeometryFilter()
+surface.SetInputData(grid)
+surface.Update()
+wall = vtkPolyData()
+wall.SetPoints(surface.GetOutput().GetPoints())
+wall_faces = vtkCellArray()
+for c in range(surface.GetOutput().GetNumberOfCells()):
+    cell = surface.GetOutput().GetCell(c)
+    if max(abs(cell.GetPoints().GetPoint(i)[0]) for i in range(cell.GetNumberOfPoints())) < 1e-12:
+        wall_faces.InsertNextCell(cell.GetPointIds())
+wall.SetPolys(wall_faces)
+zones = vtkMultiBlockDataSet()
+for k, name in enumerate(["piece0.vtu", None, "piece1.vtu"]):
+    if name:
+        zone_reader = vtkXMLUnstructuredGridReader()
+        zone_reader.SetFileName(os.path.join(work, name))
+        zone_reader.Update()
+        zones.SetBlock(k, zone_reader.GetOutput())
+    else:
+        zones.SetBlock(k, wall)
+vtm = os.path.join(work, "zones.vtm")
+vtm_writer = vtkXMLMultiBlockDataWriter()
+vtm_writer.SetFileName(vtm)
+vtm_writer.SetInputData(zones)
+vtm_writer.Write()
+zoned = simple.MetricAlignedMesher(Input=simple.XMLMultiBlockDataReader(FileName=[vtm]),
+                                   Metric=["POINTS", "Metric"], Placement="Standard",
+                                   MaximumIterations=5, TransferFields=0)
+zoned.UpdatePipeline()
+zoned_boundary = servermanager.Fetch(zoned, idx=1)
+
 failures = C.validate(mesh, C.Reference(grid, 1.0), "two pieces on two ranks", check_summary=False)
+tags = zoned_boundary.GetCellData().GetArray("BoundaryRegion")
+if tags is None or zoned_boundary.GetNumberOfCells() == 0:
+    failures.append("zones split over the ranks: no boundary or no BoundaryRegion")
+else:
+    on_wall = set()
+    for c in range(zoned_boundary.GetNumberOfCells()):
+        cell = zoned_boundary.GetCell(c)
+        if max(abs(cell.GetPoints().GetPoint(i)[0]) for i in range(cell.GetNumberOfPoints())) < 1e-12:
+            on_wall.add(int(tags.GetValue(c)))
+    if on_wall != {0}:
+        failures.append("zones split over the ranks: the wall patch carries %s, expected {0}" % on_wall)
 failures += C.validate(ghost_mesh, C.Reference(grid, 1.0), "pieces with ghost cells",
                        check_summary=False)
 if mesh.GetNumberOfCells() == 0:
