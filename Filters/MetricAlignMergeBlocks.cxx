@@ -204,6 +204,10 @@ MergedBlocks mergeVolumeBlocks(
   merged.grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
   if (blocks.empty())
   {
+    for (vtkDataSet* patch : patches)
+    {
+      merged.unmatchedFaces += static_cast<std::size_t>(patch->GetNumberOfCells());
+    }
     return merged;
   }
   bool allTagged = regionArray != nullptr;
