@@ -44,7 +44,9 @@ vtkSmartPointer<vtkUnstructuredGrid> asGrid(vtkDataSet* block)
     grid->ShallowCopy(ug);
     return grid;
   }
-  vtkNew<vtkAppendFilter> convert; // image, structured, polyhedral ... blocks
+  vtkNew<vtkAppendFilter> convert; // image, rectilinear, structured blocks
+  // Implicit points (an image's) are computed in double: kept so, not rounded to float.
+  convert->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   convert->AddInputData(block);
   convert->Update();
   grid->ShallowCopy(convert->GetOutput());

@@ -203,7 +203,8 @@ int vtkMetricAlignedMesher::RequestData(
 {
   vtkUnstructuredGrid* piece = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   metricalign::MergedBlocks blocks;
-  if (auto* composite = vtkCompositeDataSet::GetData(inputVector[0], 0))
+  auto* composite = vtkCompositeDataSet::GetData(inputVector[0], 0);
+  if (composite)
   {
     blocks = metricalign::mergeVolumeBlocks(
       composite, this->RegionArrayName, this->BoundaryRegionArrayName);
@@ -235,6 +236,12 @@ int vtkMetricAlignedMesher::RequestData(
   }
   if (!input || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
+    if (input && composite && (blocks.skippedBlocks > 0 || blocks.unmatchedFaces > 0))
+    {
+      vtkErrorMacro("The multiblock input has no block with 3D cells: nothing to mesh (blocks "
+                    "of faces only tag the boundary of a volume block).");
+      return 0;
+    }
     return 1; // empty in (or another rank meshes the domain), empty out
   }
 

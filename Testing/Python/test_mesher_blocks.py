@@ -8,7 +8,7 @@ as one field."""
 import numpy as np
 from paraview import simple
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkMultiBlockDataSet, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkExtractCells
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 
@@ -110,6 +110,27 @@ C.report(C.validate(run.mesh, reference, "tagged zones", check_summary=False), T
 region = run.mesh.GetCellData().GetArray("RegionId")
 T.check(region is not None and region.GetRange() == (7.0, 7.0),
         "tagged zones: RegionId %s, expected 7 everywhere" % str(region.GetRange() if region else None))
+# Any dataset type with 3D cells is a zone (an image block here); a multiblock of faces only has
+# nothing to mesh and says so; an empty one gives an empty output quietly.
+image = vtkImageData()
+image.SetDimensions(5, 5, 5)
+image.SetSpacing(SIDE / 4, SIDE / 4, SIDE / 4)
+image_metric = vtkDoubleArray()
+image_metric.SetName("Metric")
+image_metric.SetNumberOfComponents(6)
+for _ in range(image.GetNumberOfPoints()):
+    image_metric.InsertNextTuple([100.0, 100.0, 100.0, 0.0, 0.0, 0.0])
+image.GetPointData().AddArray(image_metric)
+imaged = C.run_mesher(blocks(image), **options)
+T.check(not imaged.errors and imaged.mesh.GetNumberOfCells() > 0,
+        "an image block was not meshed: %s" % imaged.errors)
+C.report(C.validate(imaged.mesh, reference, "image block", check_summary=False), T.fail)
+faces_only = C.run_mesher(blocks(wall), **options)
+T.check(any("no block with 3D cells" in e for e in faces_only.errors),
+        "faces only: expected an error, got %s" % faces_only.errors)
+empty = C.run_mesher(blocks(vtkPolyData()), **options)
+T.check(not empty.errors and empty.mesh.GetNumberOfCells() == 0, "empty multiblock: %s" % empty.errors)
+
 # A multiblock Source for Metric Transfer Fields: both zones are the field (a linear one is
 # exact everywhere, on either side of the interface).
 transfer = simple.MetricTransferFields(Input=T.producer(run.mesh),
