@@ -384,8 +384,8 @@ public:
   }
 
   /// A polyhedron given by its faces (global ids, any orientation): the faces are oriented
-  /// alike across their shared edges first, then split as a cell (an inward-facing result is
-  /// re-oriented as for any inverted cell).
+  /// alike across their shared edges, then outward by the sign of the volume they enclose,
+  /// then split as any cell.
   void splitPolyhedron(const std::vector<Polygon>& faces, std::int64_t cell)
   {
     faces_.clear();
