@@ -5,6 +5,7 @@
 #include "MetricAlignMergeBlocks.h"
 #include "MetricAlignVTKConversion.h"
 
+#include "vtkCompositeDataIterator.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkFieldData.h"
 #include "vtkInformation.h"
@@ -13,6 +14,9 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkUnstructuredGrid.h"
+
+#include <algorithm>
+#include <string>
 
 vtkStandardNewMacro(vtkMetricTransferFields);
 
@@ -31,21 +35,18 @@ void vtkMetricTransferFields::SetSourceData(vtkDataObject* source)
   this->SetInputData(1, source);
 }
 
-int vtkMetricTransferFields::FillInputPortInformation(int port, vtkInformation* info)
+int vtkMetricTransferFields::FillInputPortInformation(int, vtkInformation* info)
 {
+  // Multiblocks are taken whole, not block by block: a source is one field (its 3D blocks,
+  // appended), a target is transferred block by block here, after a single gather.
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
-  if (port == 1)
-  {
-    // A multiblock source (multi-zone solver output) is one field: its 3D blocks, appended.
-    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
-  }
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
   return 1;
 }
 
 int vtkMetricTransferFields::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkUnstructuredGrid* target = vtkUnstructuredGrid::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* sourcePiece = vtkUnstructuredGrid::GetData(inputVector[1], 0);
   metricalign::MergedBlocks sourceBlocks;
   if (auto* composite = vtkCompositeDataSet::GetData(inputVector[1], 0))
@@ -53,22 +54,66 @@ int vtkMetricTransferFields::RequestData(
     sourceBlocks = metricalign::mergeVolumeBlocks(composite, nullptr);
     sourcePiece = sourceBlocks.grid;
   }
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
   // Each target point interpolates from the whole source, wherever its piece is: under MPI
-  // every rank gets all of it (collective, so before any early return).
+  // every rank gets all of it (collective, so once and before any early return).
   const vtkSmartPointer<vtkUnstructuredGrid> wholeSource =
     metricalign::gatherPieces(sourcePiece, metricalign::GatherTo::EveryRank);
   vtkUnstructuredGrid* source = sourcePiece ? wholeSource.GetPointer() : nullptr;
-  if (!target || !output)
-  {
-    vtkErrorMacro("Metric Transfer Fields needs an unstructured grid on its input (port 0).");
-    return 0;
-  }
   if (!source)
   {
     vtkErrorMacro("Metric Transfer Fields needs the source grid on port 1 (Source).");
     return 0;
   }
+  if (auto* target = vtkUnstructuredGrid::GetData(inputVector[0], 0))
+  {
+    vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+    return output && this->TransferOnto(source, target, output, 0.0, 1.0) != 0 ? 1 : 0;
+  }
+  auto* targets = vtkCompositeDataSet::GetData(inputVector[0], 0);
+  auto* outputs = vtkCompositeDataSet::GetData(outputVector, 0);
+  if (!targets || !outputs)
+  {
+    vtkErrorMacro("Metric Transfer Fields needs an unstructured grid (or a multiblock of them) "
+                  "on its input (port 0).");
+    return 0;
+  }
+  outputs->CopyStructure(targets);
+  vtkSmartPointer<vtkCompositeDataIterator> it;
+  it.TakeReference(targets->NewIterator());
+  const double blocks = static_cast<double>(std::max<vtkIdType>(1, targets->GetNumberOfCells()));
+  double done = 0.0;
+  for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+  {
+    vtkDataObject* block = it->GetCurrentDataObject();
+    auto* grid = vtkUnstructuredGrid::SafeDownCast(block);
+    if (!grid)
+    {
+      outputs->SetDataSet(it, block); // other kinds of blocks pass through
+      continue;
+    }
+    vtkNew<vtkUnstructuredGrid> moved;
+    const double share = static_cast<double>(grid->GetNumberOfCells()) / blocks;
+    const int status = this->TransferOnto(source, grid, moved, done, done + share);
+    done += share;
+    if (status == 0)
+    {
+      outputs->Initialize();
+      return 0;
+    }
+    if (status < 0)
+    {
+      outputs->Initialize();
+      return 1;
+    }
+    outputs->SetDataSet(it, moved);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+int vtkMetricTransferFields::TransferOnto(vtkUnstructuredGrid* source, vtkUnstructuredGrid* target,
+  vtkUnstructuredGrid* output, double progressFrom, double progressTo)
+{
   output->ShallowCopy(target);
   if (target->GetNumberOfPoints() == 0)
   {
@@ -80,7 +125,7 @@ int vtkMetricTransferFields::RequestData(
   options.overwrite = true;
   metricalign::FieldTransferReport report;
   std::string message;
-  metricalign::AlgorithmProgress progress(this);
+  metricalign::AlgorithmProgress progress(this, progressFrom, progressTo);
   try
   {
     if (!metricalign::transferFields(source, output, options, report, message, &progress))
@@ -93,7 +138,7 @@ int vtkMetricTransferFields::RequestData(
   catch (const metricalign::AbortedError&)
   {
     output->Initialize();
-    return 1;
+    return -1;
   }
   if (report.outsidePoints > 0)
   {
@@ -104,7 +149,7 @@ int vtkMetricTransferFields::RequestData(
   outside->SetName("TransferOutsidePoints");
   outside->InsertNextValue(static_cast<int>(report.outsidePoints));
   output->GetFieldData()->AddArray(outside);
-  this->UpdateProgress(1.0);
+  this->UpdateProgress(progressTo);
   return 1;
 }
 

@@ -10,21 +10,24 @@
  * and active attributes are kept; source arrays replace target arrays of the same name.
  * The source may have any linear 3D cells; the target any cells. Exact for linear fields.
  * Field data "TransferOutsidePoints": target points that were outside the source.
+ * A multiblock target gets every unstructured block transferred (other blocks pass through),
+ * in one execution: under MPI the source is gathered once for all blocks.
  */
 #ifndef vtkMetricTransferFields_h
 #define vtkMetricTransferFields_h
 
 #include "MetricAlignFiltersModule.h"
-#include "vtkUnstructuredGridAlgorithm.h"
+#include "vtkPassInputTypeAlgorithm.h"
 
 class vtkAlgorithmOutput;
 class vtkDataObject;
+class vtkUnstructuredGrid;
 
-class METRICALIGNFILTERS_EXPORT vtkMetricTransferFields : public vtkUnstructuredGridAlgorithm
+class METRICALIGNFILTERS_EXPORT vtkMetricTransferFields : public vtkPassInputTypeAlgorithm
 {
 public:
   static vtkMetricTransferFields* New();
-  vtkTypeMacro(vtkMetricTransferFields, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkMetricTransferFields, vtkPassInputTypeAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// The source (background) grid whose arrays are transferred: input port 1.
@@ -38,6 +41,10 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
 private:
+  /// Transfers onto one grid: output = target with the source's arrays. 0 on error, -1 when
+  /// aborted (the output is then empty), 1 otherwise.
+  int TransferOnto(vtkUnstructuredGrid* source, vtkUnstructuredGrid* target,
+    vtkUnstructuredGrid* output, double progressFrom, double progressTo);
   vtkMetricTransferFields(const vtkMetricTransferFields&) = delete;
   void operator=(const vtkMetricTransferFields&) = delete;
 };

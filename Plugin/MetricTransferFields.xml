@@ -14,7 +14,8 @@
         linear fields. Field data "TransferOutsidePoints" counts target points outside the source.
         The same transfer runs inside the Metric Aligned Mesher. Under MPI every rank receives
         the whole Source (its pieces gathered, ghost cells dropped), so each target piece
-        interpolates from all of it.
+        interpolates from all of it. A multiblock Input keeps its structure: each unstructured
+        block gets the arrays.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -23,8 +24,9 @@
         </ProxyGroupDomain>
         <DataTypeDomain name="input_type">
           <DataType value="vtkUnstructuredGrid"/>
+          <DataType value="vtkCompositeDataSet"/>
         </DataTypeDomain>
-        <Documentation>The target grid (e.g. the adapted mesh): receives the arrays.</Documentation>
+        <Documentation>The target grid (e.g. the adapted mesh), or a multiblock of them: receives the arrays.</Documentation>
       </InputProperty>
       <InputProperty name="Source" port_index="1" command="SetInputConnection">
         <ProxyGroupDomain name="groups">

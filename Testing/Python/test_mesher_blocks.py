@@ -4,7 +4,7 @@ kept; blocks of faces (a reader's boundary patches) become boundary regions of t
 blocks of lines or points are left out with a warning; blocks that all carry the region array
 keep its values. Without this, ParaView ran the mesher per block and returned blocks
 meshed apart, not conforming where they touch. Metric Transfer Fields takes a multiblock Source
-as one field."""
+as one field, and a multiblock target block by block."""
 import numpy as np
 from paraview import simple
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray
@@ -142,4 +142,20 @@ T.check(values is not None, "no Linear array transferred from the multiblock Sou
 worst = max(abs(values.GetValue(i) - (1.0 + p[0] - 2.0 * p[1] + 3.0 * p[2]))
             for i, p in enumerate(moved.GetPoint(k) for k in range(moved.GetNumberOfPoints())))
 T.check(worst < 1e-9, "Linear transferred from the two zones is off by up to %.3g" % worst)
+# A multiblock target: each unstructured block gets the arrays, the structure is kept.
+stripped = [half(True), half(False)]
+for b in stripped:
+    b.GetPointData().RemoveArray("Linear")
+onto_blocks = simple.MetricTransferFields(Input=blocks(*stripped), Source=T.producer(grid))
+onto_blocks.UpdatePipeline()
+result = simple.servermanager.Fetch(onto_blocks)
+T.check(result.IsA("vtkMultiBlockDataSet") and result.GetNumberOfBlocks() == 2,
+        "multiblock target: got %s" % result.GetClassName())
+for k in range(2):
+    block = result.GetBlock(k)
+    values = block.GetPointData().GetArray("Linear") if block else None
+    T.check(values is not None, "multiblock target: block %d has no Linear" % k)
+    worst = max(abs(values.GetValue(i) - (1.0 + p[0] - 2.0 * p[1] + 3.0 * p[2]))
+                for i, p in enumerate(block.GetPoint(j) for j in range(block.GetNumberOfPoints())))
+    T.check(worst < 1e-9, "multiblock target: block %d off by %.3g" % (k, worst))
 print("test_mesher_blocks: OK")

@@ -118,6 +118,11 @@ zoned = simple.MetricAlignedMesher(Input=simple.XMLMultiBlockDataReader(FileName
                                    MaximumIterations=5, TransferFields=0)
 zoned.UpdatePipeline()
 zoned_boundary = servermanager.Fetch(zoned, idx=1)
+# Metric Transfer Fields onto that multiblock (run once per block, two blocks on one rank and
+# one on the other): it must finish, not wait in a gather the ranks reach unevenly.
+per_block = simple.MetricTransferFields(Input=simple.XMLMultiBlockDataReader(FileName=[vtm]),
+                                        Source=reader)
+per_block.UpdatePipeline()
 
 failures = C.validate(mesh, C.Reference(grid, 1.0), "two pieces on two ranks", check_summary=False)
 tags = zoned_boundary.GetCellData().GetArray("BoundaryRegion")
