@@ -1,9 +1,11 @@
 #include "CliSupport.h"
 
 #include "MetricAlignArrayNames.h"
+#include "MetricAlignMergeBlocks.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCellData.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataObject.h"
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
@@ -14,6 +16,8 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
 #include "vtkUnstructuredGridWriter.h"
+#include "vtkXMLMultiBlockDataReader.h"
+#include "vtkXMLPUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
 #include "vtkXMLUnstructuredGridWriter.h"
 
@@ -107,7 +111,8 @@ Arguments parseArguments(int argc, char** argv, int first)
   for (int i = first; i < argc; ++i)
   {
     const std::string a = argv[i];
-    const bool isOption = a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.';
+    const bool isOption =
+      a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.';
     if (!isOption)
     {
       args.positional.push_back(a);
@@ -121,7 +126,8 @@ Arguments parseArguments(int argc, char** argv, int first)
 
 bool endsWith(const std::string& s, const std::string& suffix)
 {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+    s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path)
@@ -145,9 +151,37 @@ vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path)
     reader->Update();
     grid = reader->GetOutput();
   }
+  else if (endsWith(path, ".pvtu"))
+  {
+    // A parallel solver's pieces, all of them: their shared points are merged later, as for
+    // any cells carrying their own copies of shared points.
+    vtkNew<vtkXMLPUnstructuredGridReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    grid = reader->GetOutput();
+  }
+  else if (endsWith(path, ".vtm"))
+  {
+    // Zones and boundary patches, as one domain (MetricAlignMergeBlocks.h; the mesher's default
+    // region and boundary-region array names).
+    vtkNew<vtkXMLMultiBlockDataReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->Update();
+    auto* blocks = vtkCompositeDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!blocks)
+    {
+      throw std::runtime_error("no multiblock data could be read from " + path);
+    }
+    const MergedBlocks merged = mergeVolumeBlocks(blocks, "RegionId", "BoundaryRegion");
+    if (merged.volumeBlocks == 0)
+    {
+      throw std::runtime_error(path + " has no block with 3D cells");
+    }
+    grid = merged.grid;
+  }
   else
   {
-    throw std::runtime_error("unknown file type (expected .vtu or .vtk): " + path);
+    throw std::runtime_error("unknown file type (expected .vtu, .pvtu, .vtm or .vtk): " + path);
   }
   if (!grid || grid->GetNumberOfPoints() == 0)
   {
@@ -194,8 +228,8 @@ void selectMetric(vtkAlgorithm* filter, vtkUnstructuredGrid* grid, const std::st
     {
       if (grid->GetPointData()->GetArray(metricalign::names::Metric))
       {
-        filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS,
-          metricalign::names::Metric);
+        filter->SetInputArrayToProcess(
+          0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, metricalign::names::Metric);
         return;
       }
       throw std::runtime_error(

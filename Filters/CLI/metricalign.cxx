@@ -46,7 +46,8 @@ void printUsage(std::ostream& out)
   {
     out << "  " << c.usage << "\n";
   }
-  out << "MESH/IN: .vtu or legacy .vtk unstructured grid. Exit status 0 on success, 1 on bad "
+  out << "MESH/IN: .vtu, .pvtu (all pieces), .vtm (zones and boundary patches as one domain) "
+         "or legacy .vtk unstructured grid. Exit status 0 on success, 1 on bad "
          "input.\n";
 }
 } // namespace

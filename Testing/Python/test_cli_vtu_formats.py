@@ -2,7 +2,8 @@
 ASCII, appended base64, and appended raw binary — the default of vtkXMLWriter and of
 ParaView's Save Data, which Debian 12's expat breaks for VTK 9.2's reader unless the tool turns
 expat's reparse deferral off — uncompressed and zlib-compressed. Each file gives the same
-quality figures (and `adapt` runs on the raw one)."""
+quality figures (and `adapt` runs on the raw one). A .pvtu (pieces) and a .vtm (zones and a
+boundary patch) are read as one domain."""
 import json
 import os
 import subprocess
@@ -67,5 +68,76 @@ result = subprocess.run([CLI, "adapt", raw, "--metric", "Metric", "-o", os.path.
                         capture_output=True, text=True)
 if result.returncode != 0:
     failures.append("adapt on a raw appended .vtu failed: %s" % result.stderr.strip())
+
+# The same box as two pieces (.pvtu) and as two zones plus a patch (.vtm).
+from vtkmodules.vtkCommonCore import vtkIdList
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
+from vtkmodules.vtkFiltersCore import vtkExtractCells
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter, vtkXMLUnstructuredGridReader
+
+halves = []
+for k in range(2):
+    ids = vtkIdList()
+    for c in range(grid.GetNumberOfCells()):
+        b = grid.GetCell(c).GetBounds()
+        if ((b[0] + b[1]) / 2 < 0.5) == (k == 0):
+            ids.InsertNextId(c)
+    extract = vtkExtractCells()
+    extract.SetInputData(grid)
+    extract.SetCellList(ids)
+    extract.Update()
+    halves.append(extract.GetOutput())
+    writer = vtkXMLUnstructuredGridWriter()
+    writer.SetInputData(halves[-1])
+    writer.SetFileName(os.path.join(work, "piece%d.vtu" % k))
+    writer.Write()
+xml_type = {"double": "Float64", "float": "Float32"}
+with open(os.path.join(work, "box.pvtu"), "w") as f:
+    f.write("""<?xml version="1.0"?>
+<VTKFile type="PUnstructuredGrid" version="0.1" byte_order="LittleEndian">
+  <PUnstructuredGrid GhostLevel="0">
+    <PPointData><PDataArray type="%s" Name="Metric" NumberOfComponents="6"/></PPointData>
+    <PPoints><PDataArray type="%s" NumberOfComponents="3"/></PPoints>
+    <Piece Source="piece0.vtu"/>
+    <Piece Source="piece1.vtu"/>
+  </PUnstructuredGrid>
+</VTKFile>
+""" % (xml_type[grid.GetPointData().GetArray("Metric").GetDataTypeAsString()],
+       xml_type[grid.GetPoints().GetData().GetDataTypeAsString()]))
+patch = vtkPolyData()
+patch.SetPoints(grid.GetPoints())
+faces = vtkCellArray()
+for c in range(grid.GetNumberOfCells()):
+    cell = grid.GetCell(c)
+    for f in range(cell.GetNumberOfFaces()):
+        face = cell.GetFace(f)
+        if all(abs(grid.GetPoint(face.GetPointId(i))[0]) < 1e-12 for i in range(face.GetNumberOfPoints())):
+            faces.InsertNextCell(face.GetPointIds())
+patch.SetPolys(faces)
+zones = vtkMultiBlockDataSet()
+for k, block in enumerate([halves[0], halves[1], patch]):
+    zones.SetBlock(k, block)
+vtm_writer = vtkXMLMultiBlockDataWriter()
+vtm_writer.SetInputData(zones)
+vtm_writer.SetFileName(os.path.join(work, "zones.vtm"))
+vtm_writer.Write()
+for name in ["box.pvtu", "zones.vtm"]:
+    figures = quality(os.path.join(work, name))
+    if figures is None:
+        continue
+    if figures["tets"] != grid.GetNumberOfCells():
+        failures.append("%s: %d tets read, expected %d" % (name, figures["tets"], grid.GetNumberOfCells()))
+    print("%-24s %d tets, quality_mean %.6f" % (name, figures["tets"], figures["quality_mean"]))
+    out = os.path.join(work, name + ".adapted.vtu")
+    result = subprocess.run([CLI, "adapt", os.path.join(work, name), "--metric", "Metric", "-o", out,
+                             "--placement", "standard"], capture_output=True, text=True)
+    if result.returncode != 0:
+        failures.append("adapt on %s failed: %s" % (name, result.stderr.strip()))
+        continue
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(out)
+    reader.Update()
+    failures += C.validate(reader.GetOutput(), C.Reference(grid, 1.0), "adapt " + name,
+                           check_summary=False, check_metric=False)
 
 C.report(failures, T.fail)
