@@ -540,3 +540,70 @@ def read_box(name="box_4.vtu"):
     reader.SetFileName(data_file(name))
     reader.Update()
     return reader.GetOutput()
+
+
+# ----------------------------------------------------------------------------- split inputs
+def cells_split_at_x(grid, x):
+    """The grid's cells whose centre lies below and above x, as two grids (zones, pieces)."""
+    from vtkmodules.vtkCommonCore import vtkIdList
+    from vtkmodules.vtkFiltersCore import vtkExtractCells
+    parts = []
+    for below in (True, False):
+        ids = vtkIdList()
+        for c in range(grid.GetNumberOfCells()):
+            b = grid.GetCell(c).GetBounds()
+            if ((b[0] + b[1]) / 2 < x) == below:
+                ids.InsertNextId(c)
+        extract = vtkExtractCells()
+        extract.SetInputData(grid)
+        extract.SetCellList(ids)
+        extract.Update()
+        parts.append(extract.GetOutput())
+    return parts
+
+
+def wall_patch(grid, x=0.0):
+    """The grid's boundary faces on the plane X = x, as polydata: a reader's boundary patch."""
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
+    from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+    surface = vtkGeometryFilter()
+    surface.SetInputData(grid)
+    surface.Update()
+    faces = vtkCellArray()
+    for c in range(surface.GetOutput().GetNumberOfCells()):
+        cell = surface.GetOutput().GetCell(c)
+        if max(abs(cell.GetPoints().GetPoint(i)[0] - x) for i in range(cell.GetNumberOfPoints())) < 1e-12:
+            faces.InsertNextCell(cell.GetPointIds())
+    wall = vtkPolyData()
+    wall.SetPoints(surface.GetOutput().GetPoints())
+    wall.SetPolys(faces)
+    return wall
+
+
+def write_pieces(grid, directory, pvtu_name, x=0.5, point_arrays=("Metric",)):
+    """Writes the grid as two .vtu pieces split at x and the .pvtu listing them; returns the
+    .pvtu path and the two pieces."""
+    import os
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    xml_type = {"double": "Float64", "float": "Float32"}
+    pieces = cells_split_at_x(grid, x)
+    for k, piece in enumerate(pieces):
+        writer = vtkXMLUnstructuredGridWriter()
+        writer.SetInputData(piece)
+        writer.SetFileName(os.path.join(directory, "piece%d.vtu" % k))
+        writer.Write()
+    arrays = "".join('<PDataArray type="%s" Name="%s" NumberOfComponents="%d"/>' % (
+        xml_type[grid.GetPointData().GetArray(n).GetDataTypeAsString()], n,
+        grid.GetPointData().GetArray(n).GetNumberOfComponents()) for n in point_arrays)
+    path = os.path.join(directory, pvtu_name)
+    with open(path, "w") as f:
+        f.write('<?xml version="1.0"?>\n'
+                '<VTKFile type="PUnstructuredGrid" version="0.1" byte_order="LittleEndian">\n'
+                '  <PUnstructuredGrid GhostLevel="0">\n'
+                '    <PPointData>%s</PPointData>\n'
+                '    <PPoints><PDataArray type="%s" NumberOfComponents="3"/></PPoints>\n'
+                '    <Piece Source="piece0.vtu"/>\n'
+                '    <Piece Source="piece1.vtu"/>\n'
+                '  </PUnstructuredGrid>\n'
+                '</VTKFile>\n' % (arrays, xml_type[grid.GetPoints().GetData().GetDataTypeAsString()]))
+    return path, pieces

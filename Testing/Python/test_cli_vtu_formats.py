@@ -70,50 +70,11 @@ if result.returncode != 0:
     failures.append("adapt on a raw appended .vtu failed: %s" % result.stderr.strip())
 
 # The same box as two pieces (.pvtu) and as two zones plus a patch (.vtm).
-from vtkmodules.vtkCommonCore import vtkIdList
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
-from vtkmodules.vtkFiltersCore import vtkExtractCells
+from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter, vtkXMLUnstructuredGridReader
 
-halves = []
-for k in range(2):
-    ids = vtkIdList()
-    for c in range(grid.GetNumberOfCells()):
-        b = grid.GetCell(c).GetBounds()
-        if ((b[0] + b[1]) / 2 < 0.5) == (k == 0):
-            ids.InsertNextId(c)
-    extract = vtkExtractCells()
-    extract.SetInputData(grid)
-    extract.SetCellList(ids)
-    extract.Update()
-    halves.append(extract.GetOutput())
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetInputData(halves[-1])
-    writer.SetFileName(os.path.join(work, "piece%d.vtu" % k))
-    writer.Write()
-xml_type = {"double": "Float64", "float": "Float32"}
-with open(os.path.join(work, "box.pvtu"), "w") as f:
-    f.write("""<?xml version="1.0"?>
-<VTKFile type="PUnstructuredGrid" version="0.1" byte_order="LittleEndian">
-  <PUnstructuredGrid GhostLevel="0">
-    <PPointData><PDataArray type="%s" Name="Metric" NumberOfComponents="6"/></PPointData>
-    <PPoints><PDataArray type="%s" NumberOfComponents="3"/></PPoints>
-    <Piece Source="piece0.vtu"/>
-    <Piece Source="piece1.vtu"/>
-  </PUnstructuredGrid>
-</VTKFile>
-""" % (xml_type[grid.GetPointData().GetArray("Metric").GetDataTypeAsString()],
-       xml_type[grid.GetPoints().GetData().GetDataTypeAsString()]))
-patch = vtkPolyData()
-patch.SetPoints(grid.GetPoints())
-faces = vtkCellArray()
-for c in range(grid.GetNumberOfCells()):
-    cell = grid.GetCell(c)
-    for f in range(cell.GetNumberOfFaces()):
-        face = cell.GetFace(f)
-        if all(abs(grid.GetPoint(face.GetPointId(i))[0]) < 1e-12 for i in range(face.GetNumberOfPoints())):
-            faces.InsertNextCell(face.GetPointIds())
-patch.SetPolys(faces)
+_, halves = C.write_pieces(grid, work, "box.pvtu")
+patch = C.wall_patch(grid)
 zones = vtkMultiBlockDataSet()
 for k, block in enumerate([halves[0], halves[1], patch]):
     zones.SetBlock(k, block)

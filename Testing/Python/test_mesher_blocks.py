@@ -10,7 +10,6 @@ from paraview import simple
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList, vtkIntArray
 from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkImageData, vtkMultiBlockDataSet, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkExtractCells
-from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 
 import mesher_checks as C
 import metricalign_testing as T
@@ -64,19 +63,9 @@ options = dict(Metric=["POINTS", "Metric"], Placement="Standard", MaximumIterati
 
 # Two zones, a patch block (the wall x = 0, as a reader's boundary patches come) and a block
 # of one line.
-surface = vtkGeometryFilter()
-surface.SetInputData(half(True))
-surface.Update()
-wall = vtkPolyData()
-wall.SetPoints(surface.GetOutput().GetPoints())
-wall_faces = vtkCellArray()
-for c in range(surface.GetOutput().GetNumberOfCells()):
-    cell = surface.GetOutput().GetCell(c)
-    if max(abs(cell.GetPoints().GetPoint(i)[0]) for i in range(cell.GetNumberOfPoints())) < 1e-12:
-        wall_faces.InsertNextCell(cell.GetPointIds())
-wall.SetPolys(wall_faces)
+wall = C.wall_patch(half(True))
 line = vtkPolyData()
-line.SetPoints(surface.GetOutput().GetPoints())
+line.SetPoints(wall.GetPoints())
 line_cells = vtkCellArray()
 line_cells.InsertNextCell(2, [0, 1])
 line.SetLines(line_cells)

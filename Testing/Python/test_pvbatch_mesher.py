@@ -7,12 +7,9 @@ import sys
 import tempfile
 
 from paraview import servermanager, simple
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIdList
-from vtkmodules.vtkFiltersCore import vtkExtractCells
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkMultiBlockDataSet, vtkPolyData
-from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
-from vtkmodules.vtkIOXML import (vtkXMLMultiBlockDataWriter, vtkXMLUnstructuredGridReader,
-                                 vtkXMLUnstructuredGridWriter)
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter, vtkXMLUnstructuredGridReader
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mesher_checks as C  # noqa: E402
@@ -25,24 +22,9 @@ if ranks != 2:
     print("FAILED: run with 2 MPI ranks (got %d)" % ranks)
     sys.exit(1)
 
-PVTU = """<?xml version="1.0"?>
-<VTKFile type="PUnstructuredGrid" version="0.1" byte_order="LittleEndian">
-  <PUnstructuredGrid GhostLevel="0">
-    <PPointData>
-      <PDataArray type="%s" Name="Metric" NumberOfComponents="6"/>
-      <PDataArray type="Float64" Name="Linear"/>
-    </PPointData>
-    <PPoints><PDataArray type="%s" NumberOfComponents="3"/></PPoints>
-    <Piece Source="piece0.vtu"/>
-    <Piece Source="piece1.vtu"/>
-  </PUnstructuredGrid>
-</VTKFile>
-"""
-
 # The box with an analytic metric is written as two pieces (cells with centre x < 0.5 and the
 # others) with the .pvtu listing them; the reader then gives each rank one piece.
 work = os.path.join(tempfile.gettempdir(), "metricalign_pvbatch_mesher")
-pvtu = os.path.join(work, "box.pvtu")
 box = simple.XMLUnstructuredGridReader(
     FileName=os.path.join(os.environ["METRICALIGN_SOURCE_DIR"], "Data", "box_4.vtu"))
 source = simple.AnalyticMetric(Input=box, MetricKind="Cube Linear", H0=0.05)
@@ -54,23 +36,7 @@ for i in range(grid.GetNumberOfPoints()):
     linear.InsertNextValue(x + 2 * y + 3 * z)
 grid.GetPointData().AddArray(linear)
 os.makedirs(work, exist_ok=True)
-for k in range(2):
-    ids = vtkIdList()
-    for c in range(grid.GetNumberOfCells()):
-        b = grid.GetCell(c).GetBounds()
-        if ((b[0] + b[1]) / 2 < 0.5) == (k == 0):
-            ids.InsertNextId(c)
-    extract = vtkExtractCells()
-    extract.SetInputData(grid)
-    extract.SetCellList(ids)
-    writer = vtkXMLUnstructuredGridWriter()
-    writer.SetFileName(os.path.join(work, "piece%d.vtu" % k))
-    writer.SetInputConnection(extract.GetOutputPort())
-    writer.Write()
-with open(pvtu, "w") as f:
-    xml_type = {"double": "Float64", "float": "Float32"}
-    f.write(PVTU % (xml_type[grid.GetPointData().GetArray("Metric").GetDataTypeAsString()],
-                    xml_type[grid.GetPoints().GetData().GetDataTypeAsString()]))
+pvtu, _ = C.write_pieces(grid, work, "box.pvtu", point_arrays=("Metric", "Linear"))
 
 reader = simple.XMLPartitionedUnstructuredGridReader(FileName=[pvtu])
 mesher = simple.MetricAlignedMesher(Input=reader, Placement="Standard", MaximumIterations=5,
@@ -88,17 +54,7 @@ ghost_mesh = servermanager.Fetch(simple.MetricAlignedMesher(
 # A multiblock split over the ranks: one rank reads a zone and the wall patch x = 0, the other
 # the other zone. The wall must stay boundary region 0 although one rank has no patch (the
 # gather keeps the arrays that only some pieces have).
-surface = vtkGeometryFilter()
-surface.SetInputData(grid)
-surface.Update()
-wall = vtkPolyData()
-wall.SetPoints(surface.GetOutput().GetPoints())
-wall_faces = vtkCellArray()
-for c in range(surface.GetOutput().GetNumberOfCells()):
-    cell = surface.GetOutput().GetCell(c)
-    if max(abs(cell.GetPoints().GetPoint(i)[0]) for i in range(cell.GetNumberOfPoints())) < 1e-12:
-        wall_faces.InsertNextCell(cell.GetPointIds())
-wall.SetPolys(wall_faces)
+wall = C.wall_patch(grid)
 zones = vtkMultiBlockDataSet()
 for k, name in enumerate(["piece0.vtu", None, "piece1.vtu"]):
     if name:
