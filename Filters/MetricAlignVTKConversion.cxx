@@ -28,18 +28,15 @@ namespace metricalign
 {
 
 vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
-  const char* selectedName, std::string& message, bool* cellData)
+  const char* selectedName, std::string& message, bool& cellData)
 {
   const bool named = selectedName && *selectedName;
-  if (cellData)
-  {
-    *cellData = false;
-  }
+  cellData = false;
   if (selected && association != vtkDataObject::FIELD_ASSOCIATION_POINTS)
   {
-    if (cellData && association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    if (association == vtkDataObject::FIELD_ASSOCIATION_CELLS)
     {
-      *cellData = true;
+      cellData = true;
       return selected;
     }
     message = std::string("the metric array '") + (selected->GetName() ? selected->GetName() : "") +
@@ -50,9 +47,9 @@ vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int 
   {
     return selected;
   }
-  if (named && cellData && input->GetCellData()->GetArray(selectedName))
+  if (named && input->GetCellData()->GetArray(selectedName))
   {
-    *cellData = true;
+    cellData = true;
     return input->GetCellData()->GetArray(selectedName);
   }
   if (named)
@@ -83,7 +80,7 @@ bool readInputMetrics(vtkDataSet* input, vtkDataArray* selected, int association
   std::string message;
   bool cellData = false;
   vtkDataArray* metricArray =
-    resolveMetricArray(input, selected, association, selectedName, message, &cellData);
+    resolveMetricArray(input, selected, association, selectedName, message, cellData);
   if (!metricArray)
   {
     error = message + ".";

@@ -26,11 +26,11 @@ namespace metricalign
 
 /// The metric array: the selected one (`selected`, found with `association`), or, when no
 /// name was selected, the active point tensors and then a point array named "Metric" (ParaView
-/// proxies can hold an empty selection made before their input had data). With `cellData`
-/// given, a selected cell array is accepted too (and *cellData set). Returns nullptr with a
-/// user-facing message when there is none or it is neither point nor accepted cell data.
+/// proxies can hold an empty selection made before their input had data). A selected cell
+/// array is accepted too (cellData set). Returns nullptr with a user-facing message when there
+/// is none or it is neither point nor cell data.
 vtkDataArray* resolveMetricArray(vtkDataSet* input, vtkDataArray* selected, int association,
-  const char* selectedName, std::string& message, bool* cellData = nullptr);
+  const char* selectedName, std::string& message, bool& cellData);
 
 /// Everything a filter does to obtain its point metrics: resolve the array (resolveMetricArray,
 /// the name taken from `selection`, the algorithm's input-array information), then validate

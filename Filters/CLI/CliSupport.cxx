@@ -130,6 +130,19 @@ bool endsWith(const std::string& s, const std::string& suffix)
     s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+namespace
+{
+/// The output of a file reader of type Reader, updated.
+template <class Reader>
+vtkSmartPointer<vtkDataObject> readWith(const std::string& path)
+{
+  vtkNew<Reader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutputDataObject(0);
+}
+} // namespace
+
 vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path)
 {
   if (!std::ifstream(path).good())
@@ -139,35 +152,24 @@ vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path)
   vtkSmartPointer<vtkUnstructuredGrid> grid;
   if (endsWith(path, ".vtu"))
   {
-    vtkNew<vtkXMLUnstructuredGridReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    grid = reader->GetOutput();
+    grid = vtkUnstructuredGrid::SafeDownCast(readWith<vtkXMLUnstructuredGridReader>(path));
   }
   else if (endsWith(path, ".vtk"))
   {
-    vtkNew<vtkUnstructuredGridReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    grid = reader->GetOutput();
+    grid = vtkUnstructuredGrid::SafeDownCast(readWith<vtkUnstructuredGridReader>(path));
   }
   else if (endsWith(path, ".pvtu"))
   {
     // A parallel solver's pieces, all of them: their shared points are merged later, as for
     // any cells carrying their own copies of shared points.
-    vtkNew<vtkXMLPUnstructuredGridReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    grid = reader->GetOutput();
+    grid = vtkUnstructuredGrid::SafeDownCast(readWith<vtkXMLPUnstructuredGridReader>(path));
   }
   else if (endsWith(path, ".vtm"))
   {
     // Zones and boundary patches, as one domain (MetricAlignMergeBlocks.h; the mesher's default
     // region and boundary-region array names).
-    vtkNew<vtkXMLMultiBlockDataReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    auto* blocks = vtkCompositeDataSet::SafeDownCast(reader->GetOutputDataObject(0));
+    const vtkSmartPointer<vtkDataObject> read = readWith<vtkXMLMultiBlockDataReader>(path);
+    auto* blocks = vtkCompositeDataSet::SafeDownCast(read);
     if (!blocks)
     {
       throw std::runtime_error("no multiblock data could be read from " + path);
