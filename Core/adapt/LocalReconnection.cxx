@@ -276,11 +276,12 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
 }
 } // namespace
 
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet)
+bool swapEdge(
+  AdaptContext& ctx, int a, int b, double minGain, int startTet, const EdgeLengthLimits& limits)
 {
   std::vector<int> shell;
   shellOf(ctx.mesh, a, b, startTet, shell);
-  return swapEdgeShell(ctx, a, b, minGain, shell);
+  return swapEdgeShell(ctx, a, b, minGain, shell, limits);
 }
 
 bool swapFace(AdaptContext& ctx, int t, int i, double minGain, const EdgeLengthLimits& limits)

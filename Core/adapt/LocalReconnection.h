@@ -33,8 +33,10 @@ bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& s
   const std::vector<int>& ring, int tag, double minGain,
   const EdgeLengthLimits& limits = EdgeLengthLimits{}, double floorQuality = -1.0);
 
-/// Tries to remove edge (a, b) by an edge swap; true if done.
-bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1);
+/// Tries to remove edge (a, b) by an edge swap whose new edges are within `limits`; true if
+/// done.
+bool swapEdge(AdaptContext& ctx, int a, int b, double minGain, int startTet = -1,
+  const EdgeLengthLimits& limits = EdgeLengthLimits{});
 
 /// Removes edge (a, b) by an edge swap (or, for a boundary edge inside a planar patch, a
 /// surface flip) whose new tets all beat `floorQuality`, even when they are worse than the

@@ -116,6 +116,14 @@ constexpr double kLastResortFloorQuality = 0.1;
 /// unchanged in 4 and fell in one second pass (from a different first-pass output); 0.3
 /// raised fewer.
 constexpr double kRepairBelowQuality = 0.4;
+/// Tets below this quality after the last stage are first mended by swaps and collapses
+/// (WorstTetRepair.h mendPoorTets), any edge length allowed on a standard mesh, the lattice's
+/// operator range on a lattice. Polar-1 h0=0.001 standard, 2 passes from the 10^3 box: pass 1
+/// min Q 0.001 -> 0.292 (0.169 mending below 0.1), band 93.9 -> 94.0%, mean Q 0.683 -> 0.687;
+/// the second pass then keeps its input (Auto: min Q >= 0.05): 96.8% in band, min Q 0.300, in
+/// half the time. Its kept pass from the same first-pass output: min Q 0.008 -> 0.261, band
+/// 96.55 -> 96.42%. Cube-linear unchanged (no tet below).
+constexpr double kMendBelowQuality = 0.3;
 /// Tets below this quality after the last stage of a standard or aligned mesh may trade the
 /// band for quality: their vertices first move with every edge kept within
 /// kRelaxedRepairLengths, not the band (a solver fails on its worst tet, not on an edge of
@@ -475,6 +483,8 @@ void repairWorstTetsLast(AdaptContext& ctx)
     ? kLatticeOperatorLengths
     : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
   std::size_t moved = 0;
+  moved += mendPoorTets(ctx, kMendBelowQuality,
+    meshIsLattice(ctx.stats, ctx.options) ? kLatticeOperatorLengths : EdgeLengthLimits{});
   if (meshIsLattice(ctx.stats, ctx.options))
   {
     removeEdgesLongerThan(ctx, kLatticeOperatorLengths, kLastResortFloorQuality);

@@ -1,9 +1,12 @@
 #include "adapt/WorstTetRepair.h"
 
+#include "adapt/EdgeCollapse.h"
+#include "adapt/LocalReconnection.h"
 #include "adapt/MeshOptimization.h"
 #include "adapt/VertexMove.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -16,7 +19,77 @@ namespace
 /// Search steps (metric units), coarse to fine, and the improving moves allowed per step.
 constexpr double kSteps[] = { 0.3, 0.1, 0.03 };
 constexpr int kMovesPerStep = 8;
+/// Rounds of mendPoorTets: each mends what the previous one's changes made reachable.
+constexpr int kMendRounds = 8;
+
+/// One poor tet t of quality q: the first of its edge swaps, face swaps and edge
+/// collapses whose new tets all beat q. True if one was done.
+bool mendPoorTet(AdaptContext& ctx, int t, double q, const EdgeLengthLimits& lengths)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  const std::array<int, 4> v = mesh.tets[t];
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = i + 1; j < 4; ++j)
+    {
+      if (swapEdge(ctx, v[i], v[j], 1e-6, t, lengths))
+      {
+        return true;
+      }
+    }
+  }
+  for (int i = 0; i < 4; ++i)
+  {
+    if (swapFace(ctx, t, i, 1e-6, lengths))
+    {
+      return true;
+    }
+  }
+  // Any edge of the tet, either way: collapseEdge keeps the boundary's constraints.
+  const double floor = q * (1.0 + 1e-2);
+  for (int i = 0; i < 4; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      if (i != j && collapseEdge(ctx, v[i], v[j], floor, lengths.longest))
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
 } // namespace
+
+std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths)
+{
+  MutableTetMesh& mesh = ctx.mesh;
+  std::size_t changes = 0;
+  for (int round = 0; round < kMendRounds; ++round)
+  {
+    const std::vector<std::pair<double, int>> poor = tetsBelow(ctx, qualityBelow);
+    if (poor.empty())
+    {
+      break;
+    }
+    std::size_t changed = 0;
+    for (const auto& [q, t] : poor)
+    {
+      ctx.poll();
+      if (mesh.alive(t) && ctx.tetQuality(t) <= q && mendPoorTet(ctx, t, q, lengths))
+      {
+        ++changed;
+      }
+    }
+    changed += repairWorstTets(ctx, qualityBelow, lengths);
+    changes += changed;
+    if (changed == 0)
+    {
+      break;
+    }
+  }
+  return changes;
+}
 
 bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths)
 {

@@ -26,4 +26,13 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
 std::size_t repairWorstTets(
   AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths);
 
+/// Last resort for the tets below `qualityBelow` that moving one vertex at a time cannot
+/// lift, as where the mesh folds: two vertices a few hundredths of a unit apart that share no
+/// edge, every tet between them near-flat (polar-1's layer after a first pass from a coarse
+/// box, Q 0.001). Each poor tet, worst first, tries its edge swaps, its face swaps, then the
+/// collapses of its edges, and takes the first whose new tets all beat it; then the pattern
+/// search (repairWorstTets) on what is left. In rounds, until no tet is left below or a round
+/// changes nothing. New edges and moves keep within `lengths`. Returns the number of changes.
+std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths);
+
 } // namespace metricalign

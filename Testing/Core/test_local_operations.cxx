@@ -762,3 +762,27 @@ TEST(WorstTetRepair, WiderLengthLimitsLetTheWorstTetRiseFurther)
   // Measured: 0.656 kept to the band, 0.743 within [0.5, 2].
   EXPECT_GT(raised[1], raised[0] + 0.05) << "band " << raised[0] << ", [0.5, 2] " << raised[1];
 }
+
+TEST(WorstTetRepair, MendPoorTetsSwapsOrCollapsesAwayAFlatTetWithinItsLimits)
+{
+  BoxFixture f;
+  const int v = f.interiorEdge()[0];
+  ASSERT_LT(flattenOneTetOf(f, v), 0.02) << "the fixture could not flatten a tet";
+  const std::vector<Vec3> flattened = f.mesh.points;
+  const std::vector<std::array<int, 4>> tets = f.mesh.tets;
+  // Limits no new edge and no move can keep: nothing changes.
+  EXPECT_EQ(mendPoorTets(f.ctx, 0.3, EdgeLengthLimits{ 10.0, 0.0 }), 0u);
+  EXPECT_EQ(f.mesh.points, flattened);
+  EXPECT_EQ(f.mesh.tets, tets);
+  // Unlimited: the flat tet goes by a swap or a collapse (tried before any move), and no
+  // tet is left below the threshold.
+  const std::size_t topology = f.stats.swapped + f.stats.collapsed;
+  EXPECT_GT(mendPoorTets(f.ctx, 0.3, EdgeLengthLimits{}), 0u);
+  EXPECT_GT(f.stats.swapped + f.stats.collapsed, topology);
+  EXPECT_GE(worstQuality(f), 0.3);
+  f.expectValid();
+  // Nothing below: nothing to do.
+  const std::vector<Vec3> mended = f.mesh.points;
+  EXPECT_EQ(mendPoorTets(f.ctx, 0.3, EdgeLengthLimits{}), 0u);
+  EXPECT_EQ(f.mesh.points, mended);
+}
