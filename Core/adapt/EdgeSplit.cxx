@@ -1,5 +1,6 @@
 #include "adapt/EdgeSplit.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace metricalign
@@ -18,6 +19,18 @@ double metricMidpointParameter(double la, double lb)
   }
   return std::log(0.5 * (1.0 + r)) / std::log(r);
 }
+
+namespace
+{
+/// Parameters a surface split tries when the projected metric midpoint leaves a new tet flat
+/// or inverted: on a curved patch the projection can move it out of the shell's kernel (a
+/// corner-surface edge of metric length 2.9 on a twisted box's face stayed, the orthogonal
+/// placement's [0.4, 2.5] unmet, its tets the mesh's worst). Not after a refusal for
+/// proximity: a point nearer an end only moves the short edge there.
+constexpr double kSurfaceRetries[] = { 0.35, 0.65, 0.2, 0.8 };
+/// Metric length each part of the edge keeps at a retried parameter.
+constexpr double kRetryMinPart = 0.5;
+} // namespace
 
 int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDistance)
 {
@@ -63,8 +76,6 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
     return -1;
   }
   const Vec3 d = mesh.points[b] - mesh.points[a];
-  const double t = metricMidpointParameter(mesh.metrics[a].length(d), mesh.metrics[b].length(d));
-  Vec3 p = mesh.points[a] + t * d;
   VertexKind kind = VertexKind::Interior;
   if (nonManifold)
   {
@@ -78,47 +89,10 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
   }
   else if (tag >= 0)
   {
-    p = ctx.boundary.projectToSurface(p, tag);
     kind = VertexKind::Surface;
   }
-  const Metric m = ctx.metricAt(p);
-  if (minDistance > 0.0)
+  auto tagOf = [&](int pv, const std::array<int, 3>& key)
   {
-    for (int s : shell)
-    {
-      for (int v : mesh.tets[s])
-      {
-        if (v != a && v != b && ctx.distance(p, m, v) < minDistance)
-        {
-          return -1;
-        }
-      }
-    }
-  }
-  const int pv = mesh.addVertex(p, m, kind);
-  std::vector<NewTet> added;
-  added.reserve(shell.size() * 2);
-  const double minQuality3 = minQuality * minQuality * minQuality;
-  bool ok = true;
-  for (int s : shell)
-  {
-    for (int end : { a, b })
-    {
-      NewTet nt{ mesh.tets[s], mesh.region[s] };
-      nt.v[mesh.localIndex(s, end == a ? b : a)] = pv;
-      if (ctx.qualityCubed(nt.v) <= minQuality3)
-      {
-        ok = false;
-        break;
-      }
-      added.push_back(nt);
-    }
-    if (!ok)
-    {
-      break;
-    }
-  }
-  auto tagOf = [&](const std::array<int, 3>& key) {
     // New face (pv, x, y) lies on the old tagged face (a, b, c), c the end that is not a or b.
     int c = -1;
     for (int v : key)
@@ -145,9 +119,74 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
     }
     return -1;
   };
-  if (!ok || !mesh.replace(shell, added, tagOf, true))
+  // The split at parameter t along the edge: the new vertex, or -1 (mesh untouched), and
+  // in `poorTet` whether a new tet failed (rather than the proximity test).
+  bool poorTet = false;
+  auto splitAt = [&](double t)
   {
-    mesh.popVertex();
+    poorTet = false;
+    Vec3 p = mesh.points[a] + t * d;
+    if (kind == VertexKind::Surface)
+    {
+      p = ctx.boundary.projectToSurface(p, tag);
+    }
+    const Metric m = ctx.metricAt(p);
+    if (minDistance > 0.0)
+    {
+      for (int s : shell)
+      {
+        for (int v : mesh.tets[s])
+        {
+          if (v != a && v != b && ctx.distance(p, m, v) < minDistance)
+          {
+            return -1;
+          }
+        }
+      }
+    }
+    const int pv = mesh.addVertex(p, m, kind);
+    std::vector<NewTet> added;
+    added.reserve(shell.size() * 2);
+    const double minQuality3 = minQuality * minQuality * minQuality;
+    for (int s : shell)
+    {
+      for (int end : { a, b })
+      {
+        NewTet nt{ mesh.tets[s], mesh.region[s] };
+        nt.v[mesh.localIndex(s, end == a ? b : a)] = pv;
+        if (ctx.qualityCubed(nt.v) <= minQuality3)
+        {
+          mesh.popVertex();
+          poorTet = true;
+          return -1;
+        }
+        added.push_back(nt);
+      }
+    }
+    if (!mesh.replace(
+          shell, added, [&](const std::array<int, 3>& key) { return tagOf(pv, key); }, true))
+    {
+      mesh.popVertex();
+      return -1;
+    }
+    return pv;
+  };
+  const double length = ctx.edgeLength(a, b);
+  const double minPart = std::max(kRetryMinPart, minDistance);
+  int pv = splitAt(metricMidpointParameter(mesh.metrics[a].length(d), mesh.metrics[b].length(d)));
+  for (double t : kSurfaceRetries)
+  {
+    if (pv >= 0 || !poorTet || kind != VertexKind::Surface)
+    {
+      break;
+    }
+    if (std::min(t, 1.0 - t) * length >= minPart)
+    {
+      pv = splitAt(t);
+    }
+  }
+  if (pv < 0)
+  {
     return -1;
   }
   if (nonManifold)

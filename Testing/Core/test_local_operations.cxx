@@ -6,6 +6,7 @@
 #include "adapt/BoundaryModel.h"
 #include "adapt/CavityInsertion.h"
 #include "adapt/EdgeCollapse.h"
+#include "adapt/EdgeSplit.h"
 #include "adapt/LatticeWallTraces.h"
 #include "adapt/LocalReconnection.h"
 #include "adapt/MeshOptimization.h"
@@ -785,4 +786,83 @@ TEST(WorstTetRepair, MendPoorTetsSwapsOrCollapsesAwayAFlatTetWithinItsLimits)
   const std::vector<Vec3> mended = f.mesh.points;
   EXPECT_EQ(mendPoorTets(f.ctx, 0.3, EdgeLengthLimits{}), 0u);
   EXPECT_EQ(f.mesh.points, mended);
+}
+
+TEST(EdgeSplit, ASurfaceSplitWhoseMidpointMakesAPoorTetTriesPointsNearerItsEnds)
+{
+  // A surface edge of the face x = 0 (2.5 metric units long) whose shell has an interior
+  // vertex moved next to the edge's midpoint: the tets a split there makes with it are flat.
+  struct Setup
+  {
+    BoxFixture f;
+    int a = -1, b = -1, r = -1;
+    Setup()
+    {
+      f.metric = AnalyticMetric{ AnalyticMetricKind::Uniform, 0.1, 0.1 };
+      for (std::size_t v = 0; v < f.mesh.points.size(); ++v)
+      {
+        f.mesh.setMetric(static_cast<int>(v), f.metric.at(f.mesh.points[v]));
+      }
+      std::vector<std::array<int, 2>> edges;
+      f.mesh.edges(edges);
+      for (const auto& e : edges)
+      {
+        if (f.mesh.points[e[0]][0] != 0.0 || f.mesh.points[e[1]][0] != 0.0 ||
+          f.mesh.kind[e[0]] != VertexKind::Surface || f.mesh.kind[e[1]] != VertexKind::Surface)
+        {
+          continue;
+        }
+        std::vector<int> shell;
+        f.mesh.shell(e[0], e[1], shell);
+        for (int t : shell)
+        {
+          for (int v : f.mesh.tets[t])
+          {
+            if (f.mesh.kind[v] == VertexKind::Interior && r < 0)
+            {
+              a = e[0], b = e[1], r = v;
+            }
+          }
+        }
+        if (r >= 0)
+        {
+          break;
+        }
+      }
+      const Vec3 mid = 0.5 * (f.mesh.points[a] + f.mesh.points[b]);
+      placeVertex(f, r, mid + 0.15 * (f.mesh.points[r] - mid));
+    }
+    /// Parameter of the split point along (a, b), or -1 if refused.
+    double split(double minQuality)
+    {
+      const int pv = splitEdge(f.ctx, a, b, minQuality, 0.0);
+      if (pv < 0)
+      {
+        return -1.0;
+      }
+      EXPECT_EQ(f.mesh.points[pv][0], 0.0) << "on the face";
+      EXPECT_EQ(f.mesh.kind[pv], VertexKind::Surface);
+      f.expectValid();
+      const Vec3 ab = f.mesh.points[b] - f.mesh.points[a];
+      return (f.mesh.points[pv] - f.mesh.points[a]).dot(ab) / ab.squaredNorm();
+    }
+  };
+  ASSERT_GE(Setup().r, 0) << "no face edge with an interior ring vertex";
+  // The most demanding floor any split meets: reached off the midpoint, so the midpoint failed
+  // it and a retry passed.
+  double best = -1.0;
+  for (double q = 0.6; q > 0.0 && best < 0.0; q -= 0.02)
+  {
+    Setup s;
+    s.f.expectValid();
+    const std::size_t vertices = s.f.mesh.points.size();
+    best = s.split(q);
+    EXPECT_EQ(s.f.mesh.points.size(), vertices + (best >= 0.0 ? 1 : 0))
+      << "refused tries leave no vertex behind";
+  }
+  ASSERT_GE(best, 0.0);
+  EXPECT_GT(std::abs(best - 0.5), 0.1) << "split at " << best;
+  // Without a floor the midpoint itself is taken.
+  Setup plain;
+  EXPECT_NEAR(plain.split(0.0), 0.5, 1e-9);
 }
