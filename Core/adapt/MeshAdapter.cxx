@@ -153,6 +153,7 @@ void summarise(AdaptContext& ctx)
   std::size_t inBand = 0;
   double lmin = 1e300, lmax = 0.0;
   Vec3 worstLong = Vec3::Zero(), worstShort = Vec3::Zero();
+  bool shortestBetweenCorners = false;
   for (const auto& e : edges)
   {
     const double l = ctx.edgeLength(e[0], e[1]);
@@ -164,6 +165,8 @@ void summarise(AdaptContext& ctx)
     {
       lmin = l;
       worstShort = 0.5 * (mesh.points[e[0]] + mesh.points[e[1]]);
+      shortestBetweenCorners =
+        mesh.kind[e[0]] == VertexKind::Corner && mesh.kind[e[1]] == VertexKind::Corner;
     }
     if (l > lmax)
     {
@@ -208,6 +211,9 @@ void summarise(AdaptContext& ctx)
   {
     st.targetsNotMet.push_back(st.placementFallback);
   }
+  // An edge between two kept corners (every turn of an input ridge is one) is the input's own
+  // spacing: no operator may move or remove either end.
+  const std::string shortestWhy = shortestBetweenCorners ? " (between two kept input corners)" : "";
   std::ostringstream o;
   o.precision(4);
   if (!st.vertexCapStage.empty())
@@ -227,15 +233,16 @@ void summarise(AdaptContext& ctx)
   {
     o.str("");
     o << "edges in [1/sqrt2, sqrt2]: " << 100.0 * st.edgesInBand << "% < 99.5%; shortest " << lmin
-      << " at " << where(worstShort) << ", longest " << lmax << " at " << where(worstLong);
+      << " at " << where(worstShort) << shortestWhy << ", longest " << lmax << " at "
+      << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
   if (lattice && !(kLatticeLengths.allows(lmin) && kLatticeLengths.allows(lmax)))
   {
     o.str("");
     o << "edges outside [" << kLatticeLengths.shortest << ", " << kLatticeLengths.longest
-      << "]: shortest " << lmin << " at " << where(worstShort) << ", longest " << lmax << " at "
-      << where(worstLong);
+      << "]: shortest " << lmin << " at " << where(worstShort) << shortestWhy << ", longest "
+      << lmax << " at " << where(worstLong);
     st.targetsNotMet.push_back(o.str());
   }
   if (st.minQuality < minQualityTarget)

@@ -403,6 +403,27 @@ TEST(Adapt, FacetedCylinderKeepsItsRimPolylines)
   }
 }
 
+TEST(Adapt, SaysWhenTheShortestEdgeJoinsTwoKeptCorners)
+{
+  // A metric much coarser than the rims' spacing (0.13 units): the rim vertices are corners (every
+  // turn of a ridge is one), which no operator removes, so the shortest edges are rim segments.
+  const testmesh::Mesh m = facetedCylinder(24);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 1.0, 1.0);
+  const AdaptResult r = run(m, metric, PointPlacement::Standard);
+  ASSERT_TRUE(r.ok) << r.message;
+  const auto named = std::find_if(r.stats.targetsNotMet.begin(), r.stats.targetsNotMet.end(),
+    [](const std::string& s)
+    { return s.find("(between two kept input corners)") != std::string::npos; });
+  EXPECT_NE(named, r.stats.targetsNotMet.end()) << ::testing::PrintToString(r.stats.targetsNotMet);
+  // Where the metric fits the rims, no edge is blamed on them.
+  const AdaptResult fine =
+    run(m, AnalyticMetric(AnalyticMetricKind::Uniform, 0.1, 0.1), PointPlacement::Standard);
+  for (const std::string& s : fine.stats.targetsNotMet)
+  {
+    EXPECT_EQ(s.find("kept input corners"), std::string::npos) << s;
+  }
+}
+
 TEST(Adapt, OrthogonalAlignsMoreThanStandard)
 {
   const testmesh::Mesh box = testmesh::box(5, 5, 5);
@@ -797,8 +818,8 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
   EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
   EXPECT_NE(orthogonal.stats.placementFallback.find("longer than 10"), std::string::npos);
   // The lattice's own edges show it before the re-seeding, which is then not grown.
-  EXPECT_NE(orthogonal.stats.placementFallback.find("of the edges between its nodes"),
-    std::string::npos)
+  EXPECT_NE(
+    orthogonal.stats.placementFallback.find("of the edges between its nodes"), std::string::npos)
     << orthogonal.stats.placementFallback;
   EXPECT_TRUE(orthogonal.stats.vertexCapStage.empty()) << orthogonal.stats.vertexCapStage;
   EXPECT_EQ(orthogonal.stats.wallTraces, 0u) << "the lattice's wall traces were undone";
