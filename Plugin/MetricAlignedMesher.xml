@@ -163,10 +163,12 @@
           cycle the edges still outside [0.41, 2.45] (the [0.4, 2.5] target with a 2% margin for
           the metric an adaptation loop re-evaluates at the new points) are split, swapped away,
           lengthened or collapsed (new tets kept above quality 0.1). After the last stage,
-          the vertices of tets below quality 0.4 move where the worst tet of their ball is better
-          (a pattern search; edges stay within the placement's length target; for Standard and
-          Aligned, those of tets below 0.3 first move with edges kept within [0.5, 2], trading
-          the band for the worst tets). Throughout, a tet
+          each tet below quality 0.3, worst first, is mended by the first of its edge swaps, face
+          swaps and edge collapses whose new tets all beat it, then by a pattern search, in
+          rounds (any edge length for Standard and Aligned, trading the band for the worst tets;
+          [0.41, 2.45] on a lattice); then the vertices of tets below quality 0.4 move where the
+          worst tet of their ball is better (a pattern search; edges stay within the
+          placement's length target). Throughout, a tet
           is scored by its worst mean ratio in the metrics of those of its vertices whose
           sqrt(det) is at least 0.7 of the largest (the UGAWG value, which the summary reports,
           takes the largest alone and jumps where two vertices nearly tie). When a target is not

@@ -117,20 +117,16 @@ constexpr double kLastResortFloorQuality = 0.1;
 /// raised fewer.
 constexpr double kRepairBelowQuality = 0.4;
 /// Tets below this quality after the last stage are first mended by swaps and collapses
-/// (WorstTetRepair.h mendPoorTets), any edge length allowed on a standard mesh, the lattice's
-/// operator range on a lattice. Polar-1 h0=0.001 standard, 2 passes from the 10^3 box: pass 1
-/// min Q 0.001 -> 0.292 (0.169 mending below 0.1), band 93.9 -> 94.0%, mean Q 0.683 -> 0.687;
-/// the second pass then keeps its input (Auto: min Q >= 0.05): 96.8% in band, min Q 0.300, in
-/// half the time. Its kept pass from the same first-pass output: min Q 0.008 -> 0.261, band
-/// 96.55 -> 96.42%. Cube-linear unchanged (no tet below).
+/// (WorstTetRepair.h mendPoorTets), any edge length allowed on a standard mesh (a solver
+/// fails on its worst tet, not on an edge of 0.6), the lattice's operator range on a lattice.
+/// Polar-1 h0=0.001 standard, 2 passes from the 10^3 box: pass 1 min Q 0.001 -> 0.292 (0.169
+/// mending below 0.1), band 93.9 -> 94.0%, mean Q 0.683 -> 0.687; the second pass then keeps
+/// its input (Auto: min Q >= 0.05): 96.8% in band, min Q 0.300, in half the time. Its kept
+/// pass from the same first-pass output: min Q 0.008 -> 0.261, band 96.55 -> 96.42%.
+/// Cube-linear unchanged (no tet below). It replaces a pattern search alone within [0.5, 2]
+/// below 0.3 (fifth CLI pass of polar-1 standard: min Q 0.153 -> 0.252 then), which found
+/// nothing more after it.
 constexpr double kMendBelowQuality = 0.3;
-/// Tets below this quality after the last stage of a standard or aligned mesh may trade the
-/// band for quality: their vertices first move with every edge kept within
-/// kRelaxedRepairLengths, not the band (a solver fails on its worst tet, not on an edge of
-/// 0.6). Polar-1 h0=0.001 standard, fifth CLI pass: min Q 0.153 -> 0.252, band 98.1 -> 97.2%;
-/// below 0.35 instead: 0.262 and 95.8%. A lattice's repair has its own [0.4, 2.5] already.
-constexpr double kRelaxedRepairBelowQuality = 0.3;
-constexpr EdgeLengthLimits kRelaxedRepairLengths{ 0.5, 2.0 };
 /// A metric size above this multiple of the domain's bounding-box diagonal cannot be met by
 /// any tet of the domain; the summary says so (a robustness sweep's hx = hy = 20 in a unit box
 /// gave Q 3e-8 with no word of why).
@@ -478,36 +474,32 @@ void optimise(AdaptContext& ctx, bool keptInput)
   }
 }
 
-/// The worst-tet repair after the last stage (WorstTetRepair.h), then the swaps around the
-/// moved vertices. Its moves keep every edge within the placement's own length target: the
-/// band for standard meshes (allowing the lattice's [0.5, 2] there for every tet below 0.4
-/// cost 1-1.6% of the band on polar-1 and the twist coarsening), [0.4, 2.5] for a lattice;
-/// only the tets of a standard mesh below kRelaxedRepairBelowQuality first get [0.5, 2].
+/// The worst-tet repair after the last stage (WorstTetRepair.h): the mending of tets below
+/// kMendBelowQuality, a lattice's last-resort operators for edges outside [0.41, 2.45] (after
+/// the mending, whose collapses check the longest edge only), the pattern search below
+/// kRepairBelowQuality, then the swaps around the moved vertices. The search keeps every edge
+/// within the placement's own length target: the band for standard meshes (allowing the
+/// lattice's [0.5, 2] there for every tet below 0.4 cost 1-1.6% of the band on polar-1 and
+/// the twist coarsening), [0.41, 2.45] for a lattice.
 void repairWorstTetsLast(AdaptContext& ctx)
 {
   const OptimizationBands bands = optimizationBandsFor(ctx.stats, ctx.options);
-  const EdgeLengthLimits limits = meshIsLattice(ctx.stats, ctx.options)
-    ? kLatticeOperatorLengths
-    : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
-  std::size_t moved = 0;
-  moved += mendPoorTets(ctx, kMendBelowQuality,
-    meshIsLattice(ctx.stats, ctx.options) ? kLatticeOperatorLengths : EdgeLengthLimits{});
-  if (meshIsLattice(ctx.stats, ctx.options))
+  const bool lattice = meshIsLattice(ctx.stats, ctx.options);
+  const EdgeLengthLimits limits =
+    lattice ? kLatticeOperatorLengths : EdgeLengthLimits{ bands.collapseBelow, bands.splitAbove };
+  std::size_t moved =
+    mendPoorTets(ctx, kMendBelowQuality, lattice ? kLatticeOperatorLengths : EdgeLengthLimits{});
+  if (lattice)
   {
     removeEdgesLongerThan(ctx, kLatticeOperatorLengths, kLastResortFloorQuality);
     removeEdgesShorterThan(ctx, kLatticeOperatorLengths, kLastResortFloorQuality);
-  }
-  else
-  {
-    moved += repairWorstTets(ctx, kRelaxedRepairBelowQuality, kRelaxedRepairLengths);
   }
   moved += repairWorstTets(ctx, kRepairBelowQuality, limits);
   if (moved > 0)
   {
     // A lattice's swaps keep its hard range: unbounded, they undid the last-resort splits
     // (polar-1 orthogonal pass 1: longest edge 2.49 -> 3.17).
-    reconnectionSweep(ctx, bands.swapBelow, 1e-3,
-      meshIsLattice(ctx.stats, ctx.options) ? limits : bands.keepLengths);
+    reconnectionSweep(ctx, bands.swapBelow, 1e-3, lattice ? limits : bands.keepLengths);
   }
 }
 } // namespace

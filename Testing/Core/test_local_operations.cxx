@@ -747,7 +747,7 @@ TEST(WallTraces, TheNearestPatchPointMovesOntoTheTraceWithItsWeight)
 
 TEST(WorstTetRepair, WiderLengthLimitsLetTheWorstTetRiseFurther)
 {
-  // The last stage's relaxed repair (MeshAdapter.cxx, kRelaxedRepairLengths [0.5, 2]) relies
+  // The last stage's mending (MeshAdapter.cxx kMendBelowQuality, any length) relies
   // on this: kept to the band, a flattened tet's vertex cannot go as far as it needs.
   double raised[2] = { 0.0, 0.0 };
   const EdgeLengthLimits limits[2] = { { 0.7071067811865476, 1.4142135623730951 }, { 0.5, 2.0 } };
