@@ -9,6 +9,9 @@
 // --no-wall-traces: the lattice leaves the surface as adapted (AdaptOptions::wallTraces).
 // --box: the first input is an N^3 box (default 10, the UGAWG protocol's), to measure how the
 // result depends on the input's resolution.
+// --scaling: one standard pass from the 10^3 box with a uniform and with a scaled cube-linear
+// metric, each from about 1e4 to 1e6 output tets, and the fitted log-log slope of user CPU time
+// against tets for each.
 // --write: each pass's output as PREFIX_passN.vtk (legacy VTK, with the point kind), for
 // inspection in ParaView.
 // Default: cube-linear and polar-1 at h0 = 0.01, every placement, 3 passes (about 1-2 min).
@@ -201,19 +204,21 @@ void runCase(const std::string& caseName, AnalyticMetricKind kind, double h0,
   }
 }
 
-void runScaling()
+/// One scaling series: `metrics` (analytic metrics of growing density), standard placement,
+/// one pass from a 10^3 box each; prints time, rate and memory per run and the fitted
+/// log-log slope of user CPU time against output tets.
+void runScalingSeries(const char* title, const std::vector<AnalyticMetric>& metrics,
+  const std::vector<std::string>& labels)
 {
-  // 8.49 / h^3 tets: about 1e4, 3e4, 1e5, 3e5, 1e6.
-  std::printf("\n== scaling: uniform metric, standard placement, 1 pass from a 10^3 box\n");
+  std::printf("\n== scaling: %s, standard placement, 1 pass from a 10^3 box\n", title);
   std::vector<double> lx, ly;
-  for (double h : { 0.095, 0.064, 0.044, 0.03, 0.0204 })
+  for (std::size_t k = 0; k < metrics.size(); ++k)
   {
-    const AnalyticMetric analytic(AnalyticMetricKind::Uniform, h, h);
     testmesh::Mesh box = testmesh::box(10, 10, 10);
     AdaptInput in;
     in.points = &box.points;
     in.tets = &box.tets;
-    in.metric = &analytic;
+    in.metric = &metrics[k];
     AdaptOptions opt;
     opt.placement = PointPlacement::Standard;
     NullProgress np;
@@ -222,9 +227,10 @@ void runScaling()
     AdaptResult r = adaptMesh(in, opt, np);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double cpu = userCpuSeconds() - c0;
-    std::printf(
-      "h %.3f: %zu tets in %.2fs (%.0f tets/s), cpu %.2fs (%.0f tets/cpu-s), rss %.0f MB\n", h,
-      r.tets.size(), sec, r.tets.size() / sec, cpu, r.tets.size() / cpu, peakRssMb());
+    std::printf("%s: %zu tets in %.2fs (%.0f tets/s), cpu %.2fs (%.0f tets/cpu-s), process peak "
+                "rss so far %.0f MB\n",
+      labels[k].c_str(), r.tets.size(), sec, r.tets.size() / sec, cpu, r.tets.size() / cpu,
+      peakRssMb());
     std::fflush(stdout);
     lx.push_back(std::log(double(r.tets.size())));
     ly.push_back(std::log(cpu));
@@ -242,6 +248,33 @@ void runScaling()
     sxx += (lx[i] - mx) * (lx[i] - mx);
   }
   std::printf("fitted log-log slope of user CPU time vs tets: %.3f\n", sxy / sxx);
+}
+
+void runScaling()
+{
+  // Uniform: 8.49 / h^3 tets, about 1e4, 3e4, 1e5, 3e5, 1e6.
+  std::vector<AnalyticMetric> uniform;
+  std::vector<std::string> uniformLabels;
+  for (double h : { 0.095, 0.064, 0.044, 0.03, 0.0204 })
+  {
+    uniform.emplace_back(AnalyticMetricKind::Uniform, h, h);
+    char label[32];
+    std::snprintf(label, sizeof label, "h %.3f", h);
+    uniformLabels.push_back(label);
+  }
+  runScalingSeries("uniform metric", uniform, uniformLabels);
+  // Cube-linear (h0 = 0.001, 100:1) with every size scaled by s: about 42k / s^3 tets, so
+  // s = 1.62 ... 0.349 gives about 1e4 ... 1e6.
+  std::vector<AnalyticMetric> cubeLinear;
+  std::vector<std::string> cubeLabels;
+  for (double scale : { 1.62, 1.12, 0.75, 0.52, 0.349 })
+  {
+    cubeLinear.emplace_back(AnalyticMetricKind::CubeLinear, 0.001 * scale, 0.1 * scale);
+    char label[48];
+    std::snprintf(label, sizeof label, "sizes x %.3f", scale);
+    cubeLabels.push_back(label);
+  }
+  runScalingSeries("cube-linear metric (h0 = 0.001) scaled", cubeLinear, cubeLabels);
 }
 } // namespace
 
