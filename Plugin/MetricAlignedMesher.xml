@@ -163,8 +163,9 @@
           cycle the edges still outside [0.41, 2.45] (the [0.4, 2.5] target with a 2% margin for
           the metric an adaptation loop re-evaluates at the new points) are split, swapped away,
           lengthened or collapsed (new tets kept above quality 0.1). After the last stage,
-          each tet below quality 0.3, worst first, is mended by the first of its edge swaps, face
-          swaps and edge collapses whose new tets all beat it, then by a pattern search, in
+          each tet below quality 0.3, worst first, is mended by the first of its edge and face
+          swaps that raises the worst tet it replaces, or of its edge collapses whose new tets
+          all beat it, then by a pattern search, in
           rounds (any edge length for Standard and Aligned, trading the band for the worst tets;
           [0.41, 2.45] on a lattice); then the vertices of tets below quality 0.4 move where the
           worst tet of their ball is better (a pattern search; edges stay within the

@@ -22,8 +22,9 @@ constexpr int kMovesPerStep = 8;
 /// Rounds of mendPoorTets: each mends what the previous one's changes made reachable.
 constexpr int kMendRounds = 8;
 
-/// One poor tet t of quality q: the first of its edge swaps, face swaps and edge
-/// collapses whose new tets all beat q. True if one was done.
+/// One poor tet t of quality q: the first of its edge swaps and face swaps that raises the
+/// worst of the tets it replaces, else the first collapse of one of its edges whose new tets
+/// all beat q. True if one was done.
 bool mendPoorTet(AdaptContext& ctx, int t, double q, const EdgeLengthLimits& lengths)
 {
   MutableTetMesh& mesh = ctx.mesh;

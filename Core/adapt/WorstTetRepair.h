@@ -29,9 +29,10 @@ std::size_t repairWorstTets(
 /// Last resort for the tets below `qualityBelow` that moving one vertex at a time cannot
 /// lift, as where the mesh folds: two vertices a few hundredths of a unit apart that share no
 /// edge, every tet between them near-flat (polar-1's layer after a first pass from a coarse
-/// box, Q 0.001). Each poor tet, worst first, tries its edge swaps, its face swaps, then the
-/// collapses of its edges, and takes the first whose new tets all beat it; then the pattern
-/// search (repairWorstTets) on what is left. In rounds, until no tet is left below or a round
+/// box, Q 0.001). Each poor tet, worst first, tries its edge swaps and its face swaps (taken
+/// when they raise the worst of the tets they replace), then the collapses of its edges
+/// (taken when every new tet beats it); then the pattern search (repairWorstTets) on what is
+/// left. In rounds, until no tet is left below or a round
 /// changes nothing. New edges and moves keep within `lengths`. Returns the number of changes.
 std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths);
 
