@@ -22,6 +22,23 @@ constexpr int kMovesPerStep = 8;
 /// Rounds of mendPoorTets: each mends what the previous one's changes made reachable.
 constexpr int kMendRounds = 8;
 
+/// True when the ball of a vertex of tet t changed after clock `since` (always for 0).
+bool anyVertexChangedSince(const MutableTetMesh& mesh, int t, std::uint64_t since)
+{
+  if (since == 0)
+  {
+    return true; // an input vertex never touched has clock 0
+  }
+  for (int v : mesh.tets[t])
+  {
+    if (mesh.changedSince(v, since))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// One poor tet t of quality q: the first of its edge swaps and face swaps that raises the
 /// worst of the tets it replaces, else the first collapse of one of its edges whose new tets
 /// all beat q. True if one was done.
@@ -66,6 +83,7 @@ std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengt
 {
   MutableTetMesh& mesh = ctx.mesh;
   std::size_t changes = 0;
+  std::uint64_t since = 0; // the first round tries every poor tet
   for (int round = 0; round < kMendRounds; ++round)
   {
     const std::vector<std::pair<double, int>> poor = tetsBelow(ctx, qualityBelow);
@@ -73,16 +91,19 @@ std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengt
     {
       break;
     }
+    const std::uint64_t roundStart = mesh.changeClock;
     std::size_t changed = 0;
     for (const auto& [q, t] : poor)
     {
       ctx.poll();
-      if (mesh.alive(t) && ctx.tetQuality(t) <= q && mendPoorTet(ctx, t, q, lengths))
+      if (mesh.alive(t) && ctx.tetQuality(t) <= q && anyVertexChangedSince(mesh, t, since) &&
+        mendPoorTet(ctx, t, q, lengths))
       {
         ++changed;
       }
     }
-    changed += repairWorstTets(ctx, qualityBelow, lengths);
+    changed += repairWorstTets(ctx, qualityBelow, lengths, since);
+    since = roundStart;
     changes += changed;
     if (changed == 0)
     {
@@ -159,7 +180,8 @@ bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths
   return true;
 }
 
-std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths)
+std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths,
+  std::uint64_t changedSince)
 {
   MutableTetMesh& mesh = ctx.mesh;
   const std::vector<std::pair<double, int>> poor = tetsBelow(ctx, qualityBelow);
@@ -170,9 +192,9 @@ std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLe
   for (const auto& [q, t] : poor)
   {
     ctx.poll();
-    if (!mesh.alive(t) || ctx.tetQuality(t) > q)
+    if (!mesh.alive(t) || ctx.tetQuality(t) > q || !anyVertexChangedSince(mesh, t, changedSince))
     {
-      continue; // already raised by a neighbour's move
+      continue; // already raised by a neighbour's move, or unchanged since the last search
     }
     const std::array<int, 4> vertices = mesh.tets[t];
     for (int v : vertices)

@@ -14,6 +14,7 @@
 #include "adapt/EdgeLengthLimits.h"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace metricalign
 {
@@ -23,8 +24,10 @@ namespace metricalign
 bool raiseWorstQuality(AdaptContext& ctx, int v, const EdgeLengthLimits& lengths);
 
 /// The vertices of tets below `qualityBelow`, worst tet first; returns the number moved.
-std::size_t repairWorstTets(
-  AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths);
+/// With `changedSince` > 0 only tets with a vertex whose ball changed after that clock
+/// (MutableTetMesh::changeClock): the search on the others would fail again.
+std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLengthLimits& lengths,
+  std::uint64_t changedSince = 0);
 
 /// Last resort for the tets below `qualityBelow` that moving one vertex at a time cannot
 /// lift, as where the mesh folds: two vertices a few hundredths of a unit apart that share no

@@ -866,3 +866,19 @@ TEST(EdgeSplit, ASurfaceSplitWhoseMidpointMakesAPoorTetTriesPointsNearerItsEnds)
   Setup plain;
   EXPECT_NEAR(plain.split(0.0), 0.5, 1e-9);
 }
+
+TEST(WorstTetRepair, SkipsTetsWhoseBallsDidNotChangeSinceTheGivenClock)
+{
+  BoxFixture f;
+  const int v = f.interiorEdge()[0];
+  ASSERT_LT(flattenOneTetOf(f, v), 0.02) << "the fixture could not flatten a tet";
+  placeVertex(f, v, f.mesh.points[v]); // the flattening itself is not a mesh change
+  const std::vector<Vec3> flattened = f.mesh.points;
+  // Nothing changed after the current clock: every poor tet is skipped.
+  EXPECT_EQ(repairWorstTets(f.ctx, 0.4, EdgeLengthLimits{}, f.mesh.changeClock), 0u);
+  EXPECT_EQ(f.mesh.points, flattened);
+  // A move in the flat tet's ball makes it a candidate again.
+  f.mesh.touchTets({ f.mesh.vertexTet[v] });
+  EXPECT_GT(repairWorstTets(f.ctx, 0.4, EdgeLengthLimits{}, f.mesh.changeClock - 1), 0u);
+  f.expectValid();
+}
