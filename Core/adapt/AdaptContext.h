@@ -33,7 +33,8 @@ namespace metricalign
 /// orthogonal 88.4 -> 90.9%, min Q 0.052 -> 0.275, lengths 0.250-2.624 -> 0.404-2.118;
 /// cube-linear unchanged within its pass-to-pass spread. The price, where the metric turns
 /// everywhere (the Hessian metric on the twisted box, scored in its own metric): UGAWG mean
-/// 0.829 -> 0.818, min 0.233 -> 0.095 (0.136 with MeshAdapter's relaxed last repair), while
+/// 0.829 -> 0.818, min 0.233 -> 0.095 (0.136 with a relaxed last repair, 0.205 with MeshAdapter's
+/// mending of poor tets now), while
 /// the tets below 0.4 by this score fell 752 -> 313.
 /// A window of 0.9 left the fifth passes less stable (orthogonal min Q 0.25 then 0.11); the
 /// metric errors of an interpolated field reach 10-17% in size, about 30% in sqrt(det).
