@@ -57,6 +57,9 @@ struct AdaptStats
   double swapSeconds = 0.0;
   double smoothSeconds = 0.0;
   double predictedTets = 0.0;
+  /// Base of the vertex cap: the predicted volume points (predictedTets / 5) plus the adapted
+  /// surface's predicted points.
+  double predictedVertices = 0.0;
   double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2] (adapter's own count)
   double minQuality = 0.0;
   double meanQuality = 0.0;

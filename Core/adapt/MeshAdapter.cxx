@@ -79,7 +79,8 @@ constexpr double kSliverQuality = 0.05;
 /// total 67 -> 51 CPU-s; at 0.34M tets no gain.
 constexpr std::size_t kSpatialOrderMinTets = 500000;
 constexpr int kSliverRemovalFromCycle = 2;
-/// Tets per vertex of a unit mesh: the vertex cap is a multiple of predictedTets / this.
+/// Tets per vertex of a unit mesh: the vertex cap is a multiple of predictedTets / this (plus
+/// the surface's predicted points).
 constexpr double kTetsPerVertex = 5.0;
 /// From this cycle on the optimisation also stops when its changes plateau (a lattice: always). A
 /// 10^4:1 graded layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle
@@ -215,8 +216,8 @@ void summarise(AdaptContext& ctx)
   if (!st.vertexCapStage.empty())
   {
     o << "vertex cap: " << ctx.maxVertices << " live vertices (" << ctx.options.vertexCapFactor
-      << "x the " << std::llround(st.predictedTets / kTetsPerVertex)
-      << " predicted) were reached in the " << st.vertexCapStage
+      << "x the " << std::llround(st.predictedVertices)
+      << " predicted in the volume and on the surface) were reached in the " << st.vertexCapStage
       << " stage, which refused further points there: the metric asks for more points than "
          "the operators could place and keep";
     st.targetsNotMet.push_back(o.str());
@@ -604,12 +605,17 @@ AdaptResult adaptMesh(
       return result;
     }
     const bool keepPoints = decideInputPoints(ctx);
-    const double predictedVertices = stats.predictedTets / kTetsPerVertex;
-    ctx.maxVertices = pts.size() +
-      static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * predictedVertices));
 
     timer.begin("surface", 0.05);
     boundary.build(mesh, options.featureAngleDeg, input.taggedFaces, input.faceTags);
+    // The cap counts the surface's predicted points too: in a domain thin in the metric they
+    // are as many as the volume's (a slab 1.3 units thick: 10.7k and 10.1k), and a cap sized
+    // from the volume alone stopped the optimisation's transient splits there with a warning
+    // that blamed the metric.
+    stats.predictedVertices =
+      stats.predictedTets / kTetsPerVertex + predictSurfaceVertexCount(mesh);
+    ctx.maxVertices = pts.size() +
+      static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * stats.predictedVertices));
     stats.corners = boundary.cornerCount();
     adaptSurface(ctx);
 

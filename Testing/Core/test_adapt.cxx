@@ -730,7 +730,9 @@ TEST(Adapt, NamesTheVertexCapWhenItStopsTheOperators)
   const AdaptResult r = adaptMesh(in, o, np);
   expectValid(r, 1.0);
   EXPECT_FALSE(r.stats.vertexCapStage.empty());
-  const double cap = box.points.size() + 0.2 * r.stats.predictedTets / 5.0;
+  // The cap's base counts the surface's predicted points besides the volume's.
+  EXPECT_GT(r.stats.predictedVertices, 1.1 * r.stats.predictedTets / 5.0);
+  const double cap = box.points.size() + 0.2 * r.stats.predictedVertices;
   EXPECT_LE(static_cast<double>(r.points.size()), cap);
   EXPECT_GT(static_cast<double>(r.points.size()), 0.8 * cap) << "the cap counts live vertices";
   const auto named = std::find_if(r.stats.targetsNotMet.begin(), r.stats.targetsNotMet.end(),
