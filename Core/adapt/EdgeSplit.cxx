@@ -171,14 +171,19 @@ int splitEdge(AdaptContext& ctx, int a, int b, double minQuality, double minDist
     }
     return pv;
   };
-  const double length = ctx.edgeLength(a, b);
-  const double minPart = std::max(kRetryMinPart, minDistance);
   int pv = splitAt(metricMidpointParameter(mesh.metrics[a].length(d), mesh.metrics[b].length(d)));
+  // Retries are rare: the edge's length is measured only for them.
+  const double minPart = std::max(kRetryMinPart, minDistance);
+  double length = -1.0;
   for (double t : kSurfaceRetries)
   {
     if (pv >= 0 || !poorTet || kind != VertexKind::Surface)
     {
       break;
+    }
+    if (length < 0.0)
+    {
+      length = ctx.edgeLength(a, b);
     }
     if (std::min(t, 1.0 - t) * length >= minPart)
     {

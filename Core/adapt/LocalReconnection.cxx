@@ -530,21 +530,10 @@ std::size_t reconnectionSweep(
   // face neighbours as then: its swaps would fail again.
   const std::uint64_t since = ctx.sweeps.reconnection;
   ctx.sweeps.reconnection = mesh.changeClock;
-  auto touched = [&](int t)
-  {
-    for (int v : mesh.tets[t])
-    {
-      if (mesh.changedSince(v, since))
-      {
-        return true;
-      }
-    }
-    return false;
-  };
   std::vector<std::pair<double, int>> bad;
   for (int t = 0; t < static_cast<int>(mesh.tets.size()); ++t)
   {
-    if (mesh.alive(t) && touched(t))
+    if (mesh.alive(t) && mesh.tetVerticesChangedSince(t, since))
     {
       const double q = ctx.tetQuality(t);
       if (q < threshold)

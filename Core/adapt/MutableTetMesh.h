@@ -58,6 +58,19 @@ public:
   std::vector<std::uint64_t> vertexChange;
   std::uint64_t changeClock = 1;
   bool changedSince(int v, std::uint64_t since) const { return vertexChange[v] > since; }
+  /// True when the ball of a vertex of tet t changed after `since` (always for 0: every
+  /// vertex starts at clock 1).
+  bool tetVerticesChangedSince(int t, std::uint64_t since) const
+  {
+    for (int v : tets[t])
+    {
+      if (changedSince(v, since))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
   /// Change clock per tet slot: when it was created or one of its vertices last moved.
   std::vector<std::uint64_t> tetChange;
   bool tetChangedSince(int t, std::uint64_t since) const { return tetChange[t] > since; }
@@ -159,7 +172,8 @@ private:
   std::vector<int> slots;
 
   int allocTet();
-  bool matchFaces(const std::vector<int>& removed, const std::vector<NewTet>& added, bool splitsBoundary);
+  bool matchFaces(
+    const std::vector<int>& removed, const std::vector<NewTet>& added, bool splitsBoundary);
   void commit(const std::vector<int>& removed, const std::vector<NewTet>& added,
     const std::vector<int>& pendingTags);
   std::vector<int> pending;
@@ -188,8 +202,8 @@ inline std::array<int, 3> sortedKey(int a, int b, int c)
 }
 
 template <class TagFn>
-bool MutableTetMesh::replace(
-  const std::vector<int>& removed, const std::vector<NewTet>& added, TagFn tagOf, bool splitsBoundary)
+bool MutableTetMesh::replace(const std::vector<int>& removed, const std::vector<NewTet>& added,
+  TagFn tagOf, bool splitsBoundary)
 {
   if (!matchFaces(removed, added, splitsBoundary))
   {

@@ -22,23 +22,6 @@ constexpr int kMovesPerStep = 8;
 /// Rounds of mendPoorTets: each mends what the previous one's changes made reachable.
 constexpr int kMendRounds = 8;
 
-/// True when the ball of a vertex of tet t changed after clock `since` (always for 0).
-bool anyVertexChangedSince(const MutableTetMesh& mesh, int t, std::uint64_t since)
-{
-  if (since == 0)
-  {
-    return true; // an input vertex never touched has clock 0
-  }
-  for (int v : mesh.tets[t])
-  {
-    if (mesh.changedSince(v, since))
-    {
-      return true;
-    }
-  }
-  return false;
-}
-
 /// One poor tet t of quality q: the first of its edge swaps and face swaps that raises the
 /// worst of the tets it replaces, else the first collapse of one of its edges whose new tets
 /// all beat q. True if one was done.
@@ -96,7 +79,7 @@ std::size_t mendPoorTets(AdaptContext& ctx, double qualityBelow, const EdgeLengt
     for (const auto& [q, t] : poor)
     {
       ctx.poll();
-      if (mesh.alive(t) && ctx.tetQuality(t) <= q && anyVertexChangedSince(mesh, t, since) &&
+      if (mesh.alive(t) && ctx.tetQuality(t) <= q && mesh.tetVerticesChangedSince(t, since) &&
         mendPoorTet(ctx, t, q, lengths))
       {
         ++changed;
@@ -192,7 +175,7 @@ std::size_t repairWorstTets(AdaptContext& ctx, double qualityBelow, const EdgeLe
   for (const auto& [q, t] : poor)
   {
     ctx.poll();
-    if (!mesh.alive(t) || ctx.tetQuality(t) > q || !anyVertexChangedSince(mesh, t, changedSince))
+    if (!mesh.alive(t) || ctx.tetQuality(t) > q || !mesh.tetVerticesChangedSince(t, changedSince))
     {
       continue; // already raised by a neighbour's move, or unchanged since the last search
     }
