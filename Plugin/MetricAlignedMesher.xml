@@ -80,8 +80,8 @@
           against 93-97% and 5-15% with Standard. Choose Standard when edge lengths matter more
           than orientation. Orthogonal falls back to the standard front (and says so in the
           summary's targets not met) where its lattice cannot grow (a domain thinner than about
-          two steps) or cannot connect (over 5% of its edges longer than 10, as in a 10^4:1
-          graded layer). Default Orthogonal.
+          two steps) or cannot connect (over 5% of its edges longer than 10, as across a metric
+          that jumps 40:1 between two lattice steps). Default Orthogonal.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="InputPoints" label="Input Points" command="SetInputPoints"

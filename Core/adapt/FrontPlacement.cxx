@@ -1,6 +1,7 @@
 #include "adapt/FrontPlacement.h"
 
 #include "adapt/CavityInsertion.h"
+#include "adapt/MeshOptimization.h"
 #include "adapt/PointPlacement.h"
 
 #include <algorithm>
@@ -8,6 +9,12 @@
 
 namespace metricalign
 {
+
+namespace
+{
+/// Inserted points after which the front first retries removing the coarse input's points.
+constexpr std::size_t kFirstCoarseRemovalAfter = 256;
+} // namespace
 
 std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
 {
@@ -34,6 +41,7 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
     }
   }
   std::size_t inserted = 0;
+  std::size_t nextCoarseRemoval = kFirstCoarseRemovalAfter;
   std::vector<int> newTets;
   while (!front.empty() && !ctx.atVertexCap())
   {
@@ -69,6 +77,13 @@ std::size_t placeFromFrontFaces(AdaptContext& ctx, bool aligned)
       continue;
     }
     ctx.reportPlacedPoints(++inserted);
+    if (inserted == nextCoarseRemoval)
+    {
+      // Coarse points the cleanup left (kCoarseRemovalFloorQuality) get neighbours to
+      // collapse onto as the front arrives; a doubling schedule keeps the scans O(log n).
+      nextCoarseRemoval *= 2;
+      removeCoarseInputPoints(ctx, kCoarseRemovalFloorQuality, 1);
+    }
     // The new point's faces, each seen from its own new tet, join the front.
     for (int t : newTets)
     {

@@ -642,24 +642,9 @@ LatticeFill placeLattice(AdaptContext& ctx)
     }
     return st;
   };
-  auto removeTransients = [&]()
-  {
-    for (int round = 0; round < 3; ++round)
-    {
-      std::vector<int> coarse;
-      for (std::size_t v = 0; v < ctx.inputVertexCount; ++v)
-      {
-        if (mesh.vertexTet[v] >= 0 && ctx.transient(static_cast<int>(v)))
-        {
-          coarse.push_back(static_cast<int>(v));
-        }
-      }
-      if (coarse.empty() || removeVertices(ctx, coarse, 0.0, 1e300) == 0)
-      {
-        break;
-      }
-    }
-  };
+  // Any valid tet will do between the lattice's levels: the finer levels' cavities re-mesh
+  // what a collapse damages.
+  auto removeTransients = [&]() { removeCoarseInputPoints(ctx, 0.0, 3); };
   // The lattice of a seed: a sheet through it (rows along the integral curves of e1, each
   // extended along e2), then fibres from every sheet node along the integral curves of e0
   // (the smallest size). Every node has one canonical path from the seed, so rows cannot

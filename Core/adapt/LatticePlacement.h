@@ -66,7 +66,8 @@ double farEdgeShare(AdaptContext& ctx, Counted counted)
 /// at or below 0.34%, but one that connected after its re-seeding reached 3.6% before it (the
 /// cube-linear box with its coarse points removed in another order), and a failing slab 1.3
 /// units thick only 4.6%: the early stop is kept for the clear failures, such as a 10^4:1
-/// layer graded over 60 steps (11.3%, whose re-seeding took 16 s of a lattice then undone).
+/// layer graded over 60 steps (11.3%, whose re-seeding took 16 s of a lattice then undone;
+/// it connects since the coarse points' removal keeps a floor) or a 40:1 metric jump (20%).
 constexpr double kMaxOwnFarEdgeShare = 0.08;
 
 LatticeFill placeLattice(AdaptContext& ctx);

@@ -623,32 +623,9 @@ AdaptResult adaptMesh(
     // allow, after it for the rest) so that they neither block nor distort the new points.
     timer.begin("cleanup", 0.15);
     ctx.inputVertexCount = pts.size();
-    auto coarsePoints = [&]()
-    {
-      std::vector<int> coarse;
-      for (std::size_t v = 0; v < ctx.inputVertexCount; ++v)
-      {
-        if (mesh.kind[v] == VertexKind::Interior && mesh.vertexTet[v] >= 0)
-        {
-          coarse.push_back(static_cast<int>(v));
-        }
-      }
-      return coarse;
-    };
-    auto removeCoarsePoints = [&]()
-    {
-      for (int round = 0; round < 3; ++round)
-      {
-        // Any valid tet will do here: the region is re-meshed by the placement.
-        if (removeVertices(ctx, coarsePoints(), 0.0, 1e300) == 0)
-        {
-          break;
-        }
-      }
-    };
     if (!keepPoints)
     {
-      removeCoarsePoints();
+      removeCoarseInputPoints(ctx, kCoarseRemovalFloorQuality, 3);
     }
 
     // Every stage is timed even when kept points skip it: the summary keeps one shape.
@@ -660,7 +637,7 @@ AdaptResult adaptMesh(
     timer.begin("cleanup_after_placement", 0.4);
     if (!keepPoints)
     {
-      removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
+      removeCoarseInputPoints(ctx, 1e-4, 1);
     }
     ctx.inputVertexCount = 0;
 
@@ -678,9 +655,9 @@ AdaptResult adaptMesh(
     {
       stats.latticeRefilled = true;
       ctx.inputVertexCount = mesh.points.size();
-      removeCoarsePoints();
+      removeCoarseInputPoints(ctx, kCoarseRemovalFloorQuality, 3);
       placeVolumePoints(ctx);
-      removeVertices(ctx, coarsePoints(), 1e-4, 1e300);
+      removeCoarseInputPoints(ctx, 1e-4, 1);
       ctx.inputVertexCount = 0;
       ctx.sweeps = {};
     }

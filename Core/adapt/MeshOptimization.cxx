@@ -99,6 +99,29 @@ std::size_t removeVertices(
   return removed;
 }
 
+std::size_t removeCoarseInputPoints(AdaptContext& ctx, double minQuality, int rounds)
+{
+  std::size_t removed = 0;
+  for (int round = 0; round < rounds; ++round)
+  {
+    std::vector<int> coarse;
+    for (std::size_t v = 0; v < ctx.inputVertexCount; ++v)
+    {
+      if (ctx.mesh.vertexTet[v] >= 0 && ctx.transient(static_cast<int>(v)))
+      {
+        coarse.push_back(static_cast<int>(v));
+      }
+    }
+    const std::size_t now = coarse.empty() ? 0 : removeVertices(ctx, coarse, minQuality, 1e300);
+    removed += now;
+    if (now == 0)
+    {
+      break;
+    }
+  }
+  return removed;
+}
+
 void touchedEdges(
   const MutableTetMesh& mesh, std::uint64_t since, std::vector<std::array<int, 2>>& out)
 {

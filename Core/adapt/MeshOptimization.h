@@ -83,4 +83,23 @@ std::size_t removeEdgesLongerThan(
 std::size_t removeVertices(
   AdaptContext& ctx, const std::vector<int>& vertices, double minQuality, double maxLength);
 
+/// Worst tet that removing the coarse input's interior points may leave before and during the
+/// front placement; the rest go after it (floor 1e-4). The placement's cavities are built on
+/// the tets the removals leave, and on near-flat ones they stay local while the points they
+/// would have measured lie beyond. A slab 1.3 units thick whose input has a mid-plane of
+/// points (20 x 20 x 2 hexes, h = 0.015), emptied at any valid quality (mean Q 0.05 before
+/// placement), got 24k points where 4.6k belong: 25 s through the CLI (one layer of hexes, no
+/// interior point: 1.7 s). With the floor, and the front retrying the removals as its points
+/// arrive (FrontPlacement.cxx), 5.9 s, 99.3% in band, min Q 0.50. Core benchmark (h0 =
+/// 0.001, from the 10^3 box, direct, pass 1): polar-1 standard 94.0 -> 94.6% in band, min Q
+/// 0.292 -> 0.297, 4.9 -> 3.5 s; orthogonal 90.0 -> 90.9%, aligned 24.7 -> 26.4%, 9.5 ->
+/// 6.5 s; cube-linear orthogonal 93.3 -> 93.8%; cube-linear standard the same band and mean,
+/// min Q 0.596 -> 0.561 (the sensitive figure: 0.52-0.60 for floors of 0.02-0.1).
+constexpr double kCoarseRemovalFloorQuality = 0.05;
+
+/// Removes the coarse input's interior points still in the mesh (AdaptContext::transient) as
+/// removeVertices does, in up to `rounds` rounds (each on what the previous one left);
+/// returns the number removed.
+std::size_t removeCoarseInputPoints(AdaptContext& ctx, double minQuality, int rounds);
+
 } // namespace metricalign

@@ -4,6 +4,7 @@
 #include "adapt/InputConformity.h"
 #include "adapt/LatticePlacement.h"
 
+#include <cmath>
 #include <sstream>
 
 namespace metricalign
@@ -23,12 +24,20 @@ bool latticeCouldNotGrow(const AdaptContext& ctx, std::size_t inserted)
 /// a lattice that connected, at most 0.85% are (polar-1, twisted and solution-derived metrics,
 /// an anisotropic slab, a 10^3 jump); a 10^4:1 layer graded over 60 lattice steps left 21%,
 /// which the optimisation split into 770k tets for 80k predicted (280 s), and a slab 1.3 units
-/// thick 18.6% (its fallback: 98.7% in band, min Q 0.50, in 65 s rather than 91 s).
+/// thick 18.6% (its fallback: 98.7% in band, min Q 0.50, in 65 s rather than 91 s). (Both
+/// measured before the coarse points' removal kept a quality floor, MeshOptimization.h; since,
+/// the graded layer connects; the slab still falls back, with 15% between its nodes.)
 double farConnectionShare(AdaptContext& ctx)
 {
   return farEdgeShare(ctx, [&](int v) { return !ctx.transient(v); });
 }
 constexpr double kMaxFarConnectionShare = 0.05;
+/// The known causes of a lattice that did not grow or connect, for the fallback message: the
+/// outcome alone does not tell them apart (a slab 1.3 units thick and a 40:1 metric jump leave
+/// alike far edges in a region of constant metric, the part the lattice did not fill).
+constexpr const char* kLatticeFailureCauses =
+  "a lattice does not cross a metric that changes too fast over one of its steps, nor fill a "
+  "part of the domain thinner than about two lattice steps";
 
 } // namespace
 
@@ -57,6 +66,11 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
       ctx.stats.placementUsed = "orthogonal";
       if (fill.stoppedAtFarShare == 0.0 && latticeCouldNotGrow(ctx, n))
       {
+        std::ostringstream o;
+        o << "orthogonal placement: the lattice grew only " << n << " points for about "
+          << std::llround(ctx.stats.predictedTets) << " predicted tets (" << kLatticeFailureCauses
+          << "); the standard front placed the volume instead";
+        ctx.stats.placementFallback = o.str();
         n += placeFromFrontFaces(ctx, false);
         ctx.stats.placementUsed = "standard";
         break;
@@ -77,9 +91,8 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
         std::ostringstream o;
         o.precision(3);
         o << "orthogonal placement: the lattice left " << 100.0 * far << "% of "
-          << (stopped ? "the edges between its nodes" : "its edges")
-          << " longer than 10 (the metric changes too fast across a lattice step for a "
-             "right-angle connection); the standard front placed the volume instead";
+          << (stopped ? "the edges between its nodes" : "its edges") << " longer than 10 ("
+          << kLatticeFailureCauses << "); the standard front placed the volume instead";
         ctx.stats.placementFallback = o.str();
       }
       break;

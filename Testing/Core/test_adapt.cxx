@@ -805,20 +805,39 @@ GradedLayer gradedLayer()
   }
   return { grid, std::make_unique<BackgroundMesh>(TetMesh{ grid.points, grid.tets }, metrics) };
 }
+
+/// z-sizes 0.2 below z = 0.5 and `fine` above it, 0.5 along x and y: a jump of the metric
+/// between two lattice steps.
+class MetricJump final : public MetricField
+{
+public:
+  explicit MetricJump(double fine)
+    : fineSize(fine)
+  {
+  }
+  Metric evaluate(const Vec3& p, int*) const override
+  {
+    const double hz = p[2] < 0.5 ? 0.2 : fineSize;
+    return Metric(4.0, 4.0, 1.0 / (hz * hz), 0, 0, 0);
+  }
+
+private:
+  double fineSize;
+};
 } // namespace
 
 TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
 {
-  // The lattice's right-angle connection fails on gradedLayer() (13% of its edges longer
-  // than 10); kept, it split the volume to the vertex cap (6k live vertices for 711
-  // predicted) and ended at 88% in band.
-  const GradedLayer layer = gradedLayer();
-  const testmesh::Mesh& grid = layer.grid;
-  const MetricField& background = *layer.background;
-  const AdaptResult orthogonal = run(grid, background, PointPlacement::Orthogonal);
+  // A 40:1 jump of the metric: the lattice leaves 20% of the edges between its nodes longer
+  // than 10. (The graded 10^4:1 layer that showed it before connects since the coarse
+  // points are removed only where no near-flat tet is left: MeshOptimization.h.)
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AdaptResult orthogonal = run(box, MetricJump(0.005), PointPlacement::Orthogonal);
   expectValid(orthogonal, 1.0);
   EXPECT_EQ(orthogonal.stats.placementUsed, "standard");
   EXPECT_NE(orthogonal.stats.placementFallback.find("longer than 10"), std::string::npos);
+  EXPECT_NE(orthogonal.stats.placementFallback.find("changes too fast"), std::string::npos)
+    << orthogonal.stats.placementFallback;
   // The lattice's own edges show it before the re-seeding, which is then not grown.
   EXPECT_NE(
     orthogonal.stats.placementFallback.find("of the edges between its nodes"), std::string::npos)
@@ -826,29 +845,80 @@ TEST(Adapt, OrthogonalFallsBackToTheFrontWhereTheLatticeCannotConnect)
   EXPECT_TRUE(orthogonal.stats.vertexCapStage.empty()) << orthogonal.stats.vertexCapStage;
   EXPECT_EQ(orthogonal.stats.wallTraces, 0u) << "the lattice's wall traces were undone";
   EXPECT_GT(orthogonal.stats.edgesInBand, 0.95);
-  EXPECT_GT(orthogonal.stats.minQuality, 0.3);
-  // A lattice that connects keeps its placement.
+  EXPECT_GT(orthogonal.stats.minQuality, 0.25);
+  // A lattice that connects keeps its placement: the graded layer, and a straight frame.
+  const GradedLayer layer = gradedLayer();
+  const AdaptResult graded = run(layer.grid, *layer.background, PointPlacement::Orthogonal);
+  expectValid(graded, 1.0);
+  EXPECT_EQ(graded.stats.placementUsed, "orthogonal") << graded.stats.placementFallback;
+  EXPECT_GT(graded.stats.edgesInBand, 0.85);
+  EXPECT_LT(static_cast<double>(graded.tets.size()), 1.5 * graded.stats.predictedTets);
   const AdaptResult straight = run(testmesh::box(4, 4, 4),
     AnalyticMetric(AnalyticMetricKind::CubeLinear, 0.01, 0.1), PointPlacement::Orthogonal);
   EXPECT_EQ(straight.stats.placementUsed, "orthogonal");
   EXPECT_TRUE(straight.stats.placementFallback.empty());
 }
 
+TEST(Adapt, OrthogonalFallbackInAThinSlabIsAmongTheTargetsNotMet)
+{
+  // A uniform metric on a slab 1.3 units thick: the lattice cannot grow there, and the
+  // summary says so rather than silently using the front.
+  const testmesh::Mesh slab = testmesh::box(8, 8, 1, Vec3(0, 0, 0), Vec3(0.3, 0.3, 0.02));
+  const AnalyticMetric uniform(AnalyticMetricKind::Uniform, 0.015, 0.015);
+  const AdaptResult r = run(slab, uniform, PointPlacement::Orthogonal);
+  expectValid(r, 0.3 * 0.3 * 0.02);
+  ASSERT_EQ(r.stats.placementUsed, "standard");
+  EXPECT_NE(r.stats.placementFallback.find("the lattice grew only"), std::string::npos)
+    << r.stats.placementFallback;
+  EXPECT_NE(
+    r.stats.placementFallback.find("thinner than about two lattice steps"), std::string::npos)
+    << r.stats.placementFallback;
+  EXPECT_NE(std::find(r.stats.targetsNotMet.begin(), r.stats.targetsNotMet.end(),
+              r.stats.placementFallback),
+    r.stats.targetsNotMet.end());
+}
+
+TEST(Adapt, CoarsePointsOfAThinSlabDoNotCrowdItsPlacement)
+{
+  // A slab 1.3 units thick whose input has a mid-plane of points: emptied of them at any
+  // valid quality, its near-flat tets kept the placement's cavities local and the too-close
+  // test blind, and the front placed several times the points the same slab gets from a
+  // single layer of hexes (no interior input point), which the optimisation then churned away.
+  const AnalyticMetric uniform(AnalyticMetricKind::Uniform, 0.015, 0.015);
+  // 0.6 x 0.6 (12 x 12 hexes): before the floor, 2.9k points placed against 1.65k, and 27.6k
+  // splits and collapses against 6.8k (a 0.4 x 0.4 slab did not show it yet).
+  const Vec3 hi(0.6, 0.6, 0.02);
+  const AdaptResult oneLayer =
+    run(testmesh::box(12, 12, 1, Vec3(0, 0, 0), hi), uniform, PointPlacement::Standard);
+  const AdaptResult twoLayers =
+    run(testmesh::box(12, 12, 2, Vec3(0, 0, 0), hi), uniform, PointPlacement::Standard);
+  expectValid(twoLayers, hi.prod());
+  EXPECT_LT(twoLayers.stats.inserted, 1.5 * oneLayer.stats.inserted)
+    << twoLayers.stats.inserted << " vs " << oneLayer.stats.inserted;
+  EXPECT_LT(twoLayers.stats.split + twoLayers.stats.collapsed,
+    2 * (oneLayer.stats.split + oneLayer.stats.collapsed));
+  EXPECT_GT(twoLayers.stats.edgesInBand, 0.98);
+}
+
 TEST(Adapt, OptimisationGoesPastTenCyclesWhileItStillConverges)
 {
-  // The graded layer's changes still fall steeply at cycle 10 (1.4k, 470, 180, ...).
+  // The graded layer placed by the metric-aligned front: its changes still fall at cycle 10
+  // (1287, 383, ... 64, 56, 51), and the cycles after it raise the band and the worst tet
+  // (97.64 -> 97.71%, min Q 0.530 -> 0.566). (The standard front's plateau at cycle 10 is
+  // the convergence rule's other stop.)
   const GradedLayer layer = gradedLayer();
   const AdaptInput in = inputOf(layer.grid, *layer.background);
   AdaptOptions o;
-  o.placement = PointPlacement::Standard;
+  o.placement = PointPlacement::Aligned;
   NullProgress np;
   const AdaptResult r = adaptMesh(in, o, np);
   expectValid(r, 1.0);
   EXPECT_GT(r.stats.iterations, 10) << "stopped at the old cap";
   EXPECT_LT(r.stats.iterations, o.maxIterations) << "no convergence or plateau stop";
-  const AdaptResult capped = run(layer.grid, *layer.background, PointPlacement::Standard);
+  const AdaptResult capped = run(layer.grid, *layer.background, PointPlacement::Aligned);
   EXPECT_EQ(capped.stats.iterations, 10);
   EXPECT_GT(r.stats.edgesInBand, capped.stats.edgesInBand);
+  EXPECT_GT(r.stats.minQuality, capped.stats.minQuality);
 }
 
 TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
