@@ -34,6 +34,73 @@ void boundaryNeighbours(MutableTetMesh& mesh, const std::vector<int>& ballOfV, i
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
+/// Whether vertex w's tets after the collapse of a (w's ball without a's tets, which include
+/// the shell, plus the `added` tets that contain w) stay one fan, connected through faces that
+/// contain w.
+bool keepsOneFan(MutableTetMesh& mesh, int w, int a, const std::vector<NewTet>& added)
+{
+  std::vector<int> ballW;
+  mesh.ball(w, ballW);
+  std::vector<std::array<int, 4>> fan;
+  for (int t : ballW)
+  {
+    if (mesh.localIndex(t, a) < 0)
+    {
+      fan.push_back(mesh.tets[t]);
+    }
+  }
+  for (const NewTet& nt : added)
+  {
+    if (std::find(nt.v.begin(), nt.v.end(), w) != nt.v.end())
+    {
+      fan.push_back(nt.v);
+    }
+  }
+  // Union-find over the fan's tets, joined through the faces (w, x, y) they share.
+  std::vector<int> root(fan.size());
+  for (std::size_t i = 0; i < fan.size(); ++i)
+  {
+    root[i] = static_cast<int>(i);
+  }
+  auto find = [&](int i)
+  {
+    while (root[i] != i)
+    {
+      i = root[i] = root[root[i]];
+    }
+    return i;
+  };
+  std::vector<std::pair<std::uint64_t, int>> faces;
+  for (std::size_t i = 0; i < fan.size(); ++i)
+  {
+    for (int x : fan[i])
+    {
+      for (int y : fan[i])
+      {
+        if (x < y && x != w && y != w)
+        {
+          faces.push_back({ edgeKey(x, y), static_cast<int>(i) });
+        }
+      }
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  std::size_t components = fan.size();
+  for (std::size_t k = 1; k < faces.size(); ++k)
+  {
+    if (faces[k].first == faces[k - 1].first)
+    {
+      const int r1 = find(faces[k].second), r2 = find(faces[k - 1].second);
+      if (r1 != r2)
+      {
+        root[r1] = r2;
+        --components;
+      }
+    }
+  }
+  return components <= 1;
+}
+
 /// Relative change of the ball's volume above which a boundary collapse is refused: removing
 /// a boundary vertex on a fold of the input surface (a smooth edge below the feature angle,
 /// e.g. between facets of a faceted cylinder) would replace the fold by a chord.
@@ -238,6 +305,18 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     std::sort(apexes.begin(), apexes.end());
     apexes.erase(std::unique(apexes.begin(), apexes.end()), apexes.end());
     if (common != apexes)
+    {
+      return false;
+    }
+  }
+  // The vertex link conditions hold, yet next to a folded surface a boundary vertex of the
+  // shell can still end with its tets in two fans that share no face: a pinch. Its later
+  // moves see one fan only (MutableTetMesh::ball) and invert tets of the other (a sphere in a
+  // box, orthogonal placement: 2 inverted tets in the output; 6 collapses refused since,
+  // Testing/Python/test_mesher_curved_hole.py). Each one must keep a single fan.
+  for (int w : shellVerts)
+  {
+    if (mesh.kind[w] != VertexKind::Interior && !keepsOneFan(mesh, w, a, added))
     {
       return false;
     }

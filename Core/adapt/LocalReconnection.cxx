@@ -249,6 +249,51 @@ bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
   return true;
 }
 
+/// True when an edge of `added` that no tet of `removed` had is already in the mesh: the swap
+/// would duplicate it, and a face could end up shared by 3 tets. In an embedding without folds
+/// it cannot happen; on a sphere in a box (Testing/Python/test_mesher_curved_hole.py) 14 swaps
+/// of a run would have done it, next to the curved wall.
+bool newEdgeExists(
+  MutableTetMesh& mesh, const std::vector<int>& removed, const std::vector<NewTet>& added)
+{
+  std::vector<std::uint64_t> old, checked;
+  for (int t : removed)
+  {
+    const auto& v = mesh.tets[t];
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        old.push_back(edgeKey(v[i], v[j]));
+      }
+    }
+  }
+  std::sort(old.begin(), old.end());
+  std::vector<int> tets;
+  for (const NewTet& nt : added)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const std::uint64_t k = edgeKey(nt.v[i], nt.v[j]);
+        if (std::binary_search(old.begin(), old.end(), k) ||
+          std::find(checked.begin(), checked.end(), k) != checked.end())
+        {
+          continue;
+        }
+        checked.push_back(k);
+        mesh.shell(nt.v[i], nt.v[j], tets);
+        if (!tets.empty())
+        {
+          return true;
+        }
+      }
+    }
+  }
+  return false;
+}
+
 /// The edge swap of (a, b) over `shell`; its new tets must beat `floorQuality` * (1 + minGain),
 /// or, with a negative floor, the shell's own worst tet by that gain.
 bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::vector<int>& shell,
@@ -263,7 +308,7 @@ bool swapEdgeShell(AdaptContext& ctx, int a, int b, double minGain, const std::v
   const double oldMin = floorOrWorst(ctx, shell, floorQuality);
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
-    !newEdgesAllowed(ctx, shell, added, limits))
+    !newEdgesAllowed(ctx, shell, added, limits) || newEdgeExists(mesh, shell, added))
   {
     return false;
   }
@@ -488,7 +533,7 @@ bool replaceOpenShell(AdaptContext& ctx, int a, int b, const std::vector<int>& s
   const double oldMin = floorOrWorst(ctx, shell, floorQuality);
   std::vector<NewTet> added;
   if (!bestRingTriangulation(ctx, a, b, ring, mesh.region[shell[0]], oldMin, minGain, added) ||
-    !newEdgesAllowed(ctx, shell, added, limits))
+    !newEdgesAllowed(ctx, shell, added, limits) || newEdgeExists(mesh, shell, added))
   {
     return false;
   }
