@@ -34,6 +34,7 @@ void boundaryNeighbours(MutableTetMesh& mesh, const std::vector<int>& ballOfV, i
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
+
 /// Whether vertex w's tets after the collapse of a (w's ball without a's tets, which include
 /// the shell, plus the `added` tets that contain w) stay one fan, connected through faces that
 /// contain w.
