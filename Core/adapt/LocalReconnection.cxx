@@ -210,16 +210,11 @@ double floorOrWorst(AdaptContext& ctx, const std::vector<int>& shell, double flo
   return worst;
 }
 
-/// True when every edge of `added` that no tet of `removed` had is within the limits.
-bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
-  const std::vector<NewTet>& added, const EdgeLengthLimits& limits)
+/// The edges of `added` that no tet of `removed` had (each once).
+std::vector<std::array<int, 2>> newEdgesOf(
+  const MutableTetMesh& mesh, const std::vector<int>& removed, const std::vector<NewTet>& added)
 {
-  if (!limits.active())
-  {
-    return true;
-  }
-  const MutableTetMesh& mesh = ctx.mesh;
-  std::vector<std::uint64_t> old;
+  std::vector<std::uint64_t> old, seen;
   for (int t : removed)
   {
     const auto& v = mesh.tets[t];
@@ -232,18 +227,39 @@ bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
     }
   }
   std::sort(old.begin(), old.end());
+  std::vector<std::array<int, 2>> out;
   for (const NewTet& nt : added)
   {
     for (int i = 0; i < 4; ++i)
     {
       for (int j = i + 1; j < 4; ++j)
       {
-        if (!std::binary_search(old.begin(), old.end(), edgeKey(nt.v[i], nt.v[j])) &&
-          !limits.allows(ctx.edgeLength(nt.v[i], nt.v[j])))
+        const std::uint64_t k = edgeKey(nt.v[i], nt.v[j]);
+        if (!std::binary_search(old.begin(), old.end(), k) &&
+          std::find(seen.begin(), seen.end(), k) == seen.end())
         {
-          return false;
+          seen.push_back(k);
+          out.push_back({ { nt.v[i], nt.v[j] } });
         }
       }
+    }
+  }
+  return out;
+}
+
+/// True when every edge of `added` that no tet of `removed` had is within the limits.
+bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
+  const std::vector<NewTet>& added, const EdgeLengthLimits& limits)
+{
+  if (!limits.active())
+  {
+    return true;
+  }
+  for (const auto& [x, y] : newEdgesOf(ctx.mesh, removed, added))
+  {
+    if (!limits.allows(ctx.edgeLength(x, y)))
+    {
+      return false;
     }
   }
   return true;
@@ -256,39 +272,13 @@ bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
 bool newEdgeExists(
   MutableTetMesh& mesh, const std::vector<int>& removed, const std::vector<NewTet>& added)
 {
-  std::vector<std::uint64_t> old, checked;
-  for (int t : removed)
-  {
-    const auto& v = mesh.tets[t];
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        old.push_back(edgeKey(v[i], v[j]));
-      }
-    }
-  }
-  std::sort(old.begin(), old.end());
   std::vector<int> tets;
-  for (const NewTet& nt : added)
+  for (const auto& [x, y] : newEdgesOf(mesh, removed, added))
   {
-    for (int i = 0; i < 4; ++i)
+    mesh.shell(x, y, tets);
+    if (!tets.empty())
     {
-      for (int j = i + 1; j < 4; ++j)
-      {
-        const std::uint64_t k = edgeKey(nt.v[i], nt.v[j]);
-        if (std::binary_search(old.begin(), old.end(), k) ||
-          std::find(checked.begin(), checked.end(), k) != checked.end())
-        {
-          continue;
-        }
-        checked.push_back(k);
-        mesh.shell(nt.v[i], nt.v[j], tets);
-        if (!tets.empty())
-        {
-          return true;
-        }
-      }
+      return true;
     }
   }
   return false;
