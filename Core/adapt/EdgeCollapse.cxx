@@ -309,17 +309,18 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     {
       return false;
     }
-  }
-  // The vertex link conditions hold, yet next to a folded surface a boundary vertex of the
-  // shell can still end with its tets in two fans that share no face: a pinch. Its later
-  // moves see one fan only (MutableTetMesh::ball) and invert tets of the other (a sphere in a
-  // box, orthogonal placement: 2 inverted tets in the output; 6 collapses refused since,
-  // Testing/Python/test_mesher_curved_hole.py). Each one must keep a single fan.
-  for (int w : shellVerts)
-  {
-    if (mesh.kind[w] != VertexKind::Interior && !keepsOneFan(mesh, w, a, added))
+    // The link conditions hold, yet next to a folded surface a boundary vertex of the shell
+    // (an apex too: skipping those let the pinch below through) can still end with its tets in
+    // two fans that share no face: a pinch. Its later moves see one fan only
+    // (MutableTetMesh::ball) and invert tets of the other (a sphere in a box, orthogonal
+    // placement: 2 inverted tets in the output; 6 surface collapses refused since, each of two
+    // wall points pinching a third; Testing/Python/test_mesher_curved_hole.py).
+    for (int w : shellVerts)
     {
-      return false;
+      if (mesh.kind[w] != VertexKind::Interior && !keepsOneFan(mesh, w, a, added))
+      {
+        return false;
+      }
     }
   }
   auto tagOf = [&](const std::array<int, 3>& key) {

@@ -268,13 +268,18 @@ bool newEdgesAllowed(AdaptContext& ctx, const std::vector<int>& removed,
 /// True when an edge of `added` that no tet of `removed` had is already in the mesh: the swap
 /// would duplicate it, and a face could end up shared by 3 tets. In an embedding without folds
 /// it cannot happen; on a sphere in a box (Testing/Python/test_mesher_curved_hole.py) 14 swaps
-/// of a run would have done it, next to the curved wall.
+/// of a run would have done it, each with a new edge between two points of the curved wall.
+/// Only such edges are looked up: every new edge cost a few % of a first pass.
 bool newEdgeExists(
   MutableTetMesh& mesh, const std::vector<int>& removed, const std::vector<NewTet>& added)
 {
   std::vector<int> tets;
   for (const auto& [x, y] : newEdgesOf(mesh, removed, added))
   {
+    if (mesh.kind[x] == VertexKind::Interior || mesh.kind[y] == VertexKind::Interior)
+    {
+      continue;
+    }
     mesh.shell(x, y, tets);
     if (!tets.empty())
     {
