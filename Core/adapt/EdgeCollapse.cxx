@@ -313,8 +313,10 @@ bool collapseEdge(AdaptContext& ctx, int a, int b, double minQuality, double max
     // (an apex too: skipping those let the pinch below through) can still end with its tets in
     // two fans that share no face: a pinch. Its later moves see one fan only
     // (MutableTetMesh::ball) and invert tets of the other (a sphere in a box, orthogonal
-    // placement: 2 inverted tets in the output; 6 surface collapses refused since, each of two
-    // wall points pinching a third; Testing/Python/test_mesher_curved_hole.py).
+    // placement: 2 inverted tets in the output, Testing/Python/test_mesher_curved_hole.py;
+    // with the swaps' duplicate-edge guard off, this refuses 6 surface collapses there, each
+    // of two wall points pinching a third, and no tet inverts; with it on, the path differs and
+    // none is refused).
     for (int w : shellVerts)
     {
       if (mesh.kind[w] != VertexKind::Interior && !keepsOneFan(mesh, w, a, added))
