@@ -32,6 +32,7 @@
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkUnstructuredGrid.h"
+#include <vtksys/SystemInformation.hxx>
 
 #include <utility>
 #include <vector>
@@ -360,6 +361,10 @@ int vtkMetricAlignedMesher::RequestData(
   options.wallTraces = this->WallTraces;
   options.maxIterations = this->MaximumIterations;
   options.allowLargeOutput = this->AllowLargeOutput;
+  // Even an allowed large output must fit: a metric scaled by 10^12 at two points asked for
+  // 3.4e19 tets and grew past 4 GB within a minute. GetHostMemoryTotal is in KiB.
+  vtksys::SystemInformation host;
+  options.memoryBudgetBytes = 1024.0 * static_cast<double>(host.GetHostMemoryTotal());
 
   AlgorithmProgress progress(this, this->Gradation > 0.0 ? kGradationShare : 0.0, 0.85);
   const AdaptResult result = adaptMesh(adaptInput, options, progress);

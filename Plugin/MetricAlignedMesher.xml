@@ -181,7 +181,9 @@
         <BooleanDomain name="bool"/>
         <Documentation>
           Allow metrics that ask for more than 1e8 tetrahedra (otherwise refused with the
-          predicted count). Default off.
+          predicted count). Default off. A metric whose mesh cannot fit in this machine's
+          memory (about 320 bytes per tetrahedron) is refused even so, and the live-vertex cap
+          never exceeds what the memory holds.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RepairMetric" label="Repair Metric" command="SetRepairMetric"

@@ -37,6 +37,10 @@ struct AdaptOptions
   double maxPredictedTets = 1e8;
   /// ...unless this is set.
   bool allowLargeOutput = false;
+  /// Memory the run may use, in bytes (0: no limit). A prediction that cannot fit is refused
+  /// even when allowLargeOutput is set, and the vertex cap never exceeds what fits; the filter
+  /// passes the host's physical memory.
+  double memoryBudgetBytes = 0.0;
   /// Worker threads. The engine is sequential today: values > 1 are accepted and ignored,
   /// so output never depends on it.
   int threads = 1;

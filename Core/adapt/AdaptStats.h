@@ -60,6 +60,9 @@ struct AdaptStats
   /// Base of the vertex cap: the predicted volume points (predictedTets / 5) plus the adapted
   /// surface's predicted points.
   double predictedVertices = 0.0;
+  /// True when the memory budget (AdaptOptions::memoryBudgetBytes), not the prediction, set
+  /// the vertex cap.
+  bool vertexCapByMemory = false;
   double edgesInBand = 0.0; ///< fraction of edges in [1/sqrt2, sqrt2] (adapter's own count)
   double minQuality = 0.0;
   double meanQuality = 0.0;

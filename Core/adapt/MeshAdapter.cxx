@@ -11,12 +11,14 @@
 #include "adapt/SurfaceAdaptation.h"
 #include "adapt/VolumePlacement.h"
 #include "adapt/WorstTetRepair.h"
+#include "common/ApproximateCount.h"
 #include "mesh/TetMesh.h"
 #include "metric/MetricBounds.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace metricalign
@@ -82,6 +84,59 @@ constexpr int kSliverRemovalFromCycle = 2;
 /// Tets per vertex of a unit mesh: the vertex cap is a multiple of predictedTets / this (plus
 /// the surface's predicted points).
 constexpr double kTetsPerVertex = 5.0;
+/// Highest vertex cap: vertex ids are int, and dead ids are not reused within a run. A metric
+/// scaled by 10^12 at two points predicted ~10^20 vertices, whose conversion overflowed and
+/// left the cap at the input's own vertex count.
+constexpr std::size_t kMaxVertexCount =
+  static_cast<std::size_t>(std::numeric_limits<int>::max() / 2);
+/// Peak memory per output tet of a whole run, with a margin: 10M-tet outputs peaked at 277-283
+/// B/tet (uniform metric, standard placement), polar-1's orthogonal first pass at 775 B/tet of
+/// only 51k tets (fixed costs). Against the memory budget.
+constexpr double kPeakBytesPerTet = 320.0;
+
+/// Why a predicted output of `predictedTets` cannot fit in `budgetBytes` ("" when it fits or
+/// no budget is set).
+std::string memoryShortfall(double predictedTets, double budgetBytes)
+{
+  if (!(budgetBytes > 0.0) || predictedTets * kPeakBytesPerTet <= budgetBytes)
+  {
+    return {};
+  }
+  std::ostringstream o;
+  o.precision(3);
+  o << "would need about " << predictedTets * kPeakBytesPerTet / 1e9 << " GB at "
+    << kPeakBytesPerTet << " B per tet, more than the " << budgetBytes / 1e9
+    << " GB of memory available";
+  return o.str();
+}
+
+/// The refusal of a predicted output: above the limit without allowLargeOutput, or beyond the
+/// memory budget in any case ("" when accepted).
+std::string refusalOfPrediction(double predictedTets, const AdaptOptions& options)
+{
+  const std::string shortfall = memoryShortfall(predictedTets, options.memoryBudgetBytes);
+  const bool aboveLimit = predictedTets > options.maxPredictedTets && !options.allowLargeOutput;
+  if (!aboveLimit && shortfall.empty())
+  {
+    return {};
+  }
+  std::ostringstream o;
+  o << "adaptMesh: the metric asks for about " << approximateCount(predictedTets) << " tets, ";
+  if (aboveLimit)
+  {
+    o << "above the limit of " << approximateCount(options.maxPredictedTets)
+      << " (set allowLargeOutput to proceed)";
+    if (!shortfall.empty())
+    {
+      o << "; they " << shortfall << ", so coarsen the metric instead";
+    }
+  }
+  else
+  {
+    o << "which " << shortfall << ": coarsen the metric (larger sizes, or a lower complexity)";
+  }
+  return o.str();
+}
 /// From this cycle on the optimisation also stops when its changes plateau (a lattice: always). A
 /// 10^4:1 graded layer still converges past it (changes 5.9k, 3.0k, 1.3k, ... down to 0.2% at cycle
 /// 15: min Q 1e-6 -> 0.57, band 96.5 -> 99.6% against a stop at 10), while polar-1 churns about 3k
@@ -215,9 +270,17 @@ void summarise(AdaptContext& ctx)
   o.precision(4);
   if (!st.vertexCapStage.empty())
   {
-    o << "vertex cap: " << ctx.maxVertices << " live vertices (" << ctx.options.vertexCapFactor
-      << "x the " << std::llround(st.predictedVertices)
-      << " predicted in the volume and on the surface) were reached in the " << st.vertexCapStage
+    o << "vertex cap: " << ctx.maxVertices << " live vertices (";
+    if (st.vertexCapByMemory)
+    {
+      o << "what " << ctx.options.memoryBudgetBytes / 1e9 << " GB of memory holds";
+    }
+    else
+    {
+      o << ctx.options.vertexCapFactor << "x the " << approximateCount(st.predictedVertices)
+        << " predicted in the volume and on the surface";
+    }
+    o << ") were reached in the " << st.vertexCapStage
       << " stage, which refused further points there: the metric asks for more points than "
          "the operators could place and keep";
     st.targetsNotMet.push_back(o.str());
@@ -595,13 +658,9 @@ AdaptResult adaptMesh(
     }
     stats.metricLargerThanDomain = metricLargerThanDomain(pts, mesh.metrics);
     stats.predictedTets = predictTetCount(pts, tets, mesh.metrics);
-    if (stats.predictedTets > options.maxPredictedTets && !options.allowLargeOutput)
+    result.message = refusalOfPrediction(stats.predictedTets, options);
+    if (!result.message.empty())
     {
-      std::ostringstream o;
-      o << "adaptMesh: the metric asks for about " << std::llround(stats.predictedTets)
-        << " tets, above the limit of " << std::llround(options.maxPredictedTets)
-        << " (set allowLargeOutput to proceed)";
-      result.message = o.str();
       return result;
     }
     const bool keepPoints = decideInputPoints(ctx);
@@ -614,8 +673,15 @@ AdaptResult adaptMesh(
     // that blamed the metric.
     stats.predictedVertices =
       stats.predictedTets / kTetsPerVertex + predictSurfaceVertexCount(mesh);
-    ctx.maxVertices = pts.size() +
-      static_cast<std::size_t>(std::max(1000.0, options.vertexCapFactor * stats.predictedVertices));
+    // Within the memory budget too, for predictions that fall short of the output.
+    const double capByMemory = options.memoryBudgetBytes > 0.0
+      ? options.memoryBudgetBytes / kPeakBytesPerTet / kTetsPerVertex
+      : static_cast<double>(kMaxVertexCount);
+    const double capByPrediction =
+      std::max(1000.0, options.vertexCapFactor * stats.predictedVertices);
+    const double capLimit = std::min(capByMemory, static_cast<double>(kMaxVertexCount));
+    stats.vertexCapByMemory = options.memoryBudgetBytes > 0.0 && capByPrediction > capByMemory;
+    ctx.maxVertices = pts.size() + static_cast<std::size_t>(std::min(capByPrediction, capLimit));
     stats.corners = boundary.cornerCount();
     adaptSurface(ctx);
 

@@ -3,6 +3,7 @@
 #include "adapt/FrontPlacement.h"
 #include "adapt/InputConformity.h"
 #include "adapt/LatticePlacement.h"
+#include "common/ApproximateCount.h"
 
 #include <cmath>
 #include <sstream>
@@ -68,8 +69,8 @@ std::size_t placeVolumePoints(AdaptContext& ctx)
       {
         std::ostringstream o;
         o << "orthogonal placement: the lattice grew only " << n << " points for about "
-          << std::llround(ctx.stats.predictedTets) << " predicted tets (" << kLatticeFailureCauses
-          << "); the standard front placed the volume instead";
+          << approximateCount(ctx.stats.predictedTets) << " predicted tets ("
+          << kLatticeFailureCauses << "); the standard front placed the volume instead";
         ctx.stats.placementFallback = o.str();
         n += placeFromFrontFaces(ctx, false);
         ctx.stats.placementUsed = "standard";

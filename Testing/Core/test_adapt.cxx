@@ -663,6 +663,55 @@ TEST(Adapt, RefusesHugePredictedOutput)
   EXPECT_GT(r.stats.predictedTets, 8.4e9);
 }
 
+TEST(Adapt, WritesAnAstronomicalPredictionInScientificNotation)
+{
+  // 10^-7 sizes on a unit box: ~8.5e21 tets, past what any integer type holds.
+  const testmesh::Mesh box = testmesh::box(2, 2, 2);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 1e-7, 1e-7);
+  NullProgress np;
+  const AdaptResult r = adaptMesh(inputOf(box, metric), AdaptOptions(), np);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("about 8.5e+21 tets"), std::string::npos) << r.message;
+}
+
+TEST(Adapt, RefusesAPredictionBeyondTheMemoryBudgetEvenWhenLargeOutputIsAllowed)
+{
+  const testmesh::Mesh box = testmesh::box(2, 2, 2);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.01, 0.01); // ~8.5e6 tets, ~2.7 GB
+  AdaptOptions o;
+  o.allowLargeOutput = true;
+  o.memoryBudgetBytes = 1e9;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(inputOf(box, metric), o, np);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("more than the 1 GB of memory available"), std::string::npos)
+    << r.message;
+  // A prediction that fits runs.
+  o.memoryBudgetBytes = 1e12;
+  const AdaptResult fits =
+    adaptMesh(inputOf(box, AnalyticMetric(AnalyticMetricKind::Uniform, 0.2, 0.2)), o, np);
+  EXPECT_TRUE(fits.ok) << fits.message;
+}
+
+TEST(Adapt, TheMemoryBudgetBoundsTheVertexCapAndIsNamedWhenReached)
+{
+  // The prediction fits (8.5k tets at 320 B each is 2.7 MB), but the cap it allows (2.9 MB /
+  // 320 B / 5 tets per vertex = 1.8k vertices) is below the mesh's ~2.7k points.
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AnalyticMetric metric(AnalyticMetricKind::Uniform, 0.1, 0.1);
+  AdaptOptions o;
+  o.placement = PointPlacement::Standard;
+  o.memoryBudgetBytes = 2.9e6;
+  NullProgress np;
+  const AdaptResult r = adaptMesh(inputOf(box, metric), o, np);
+  expectValid(r, 1.0);
+  EXPECT_TRUE(r.stats.vertexCapByMemory);
+  EXPECT_LE(static_cast<double>(r.points.size()), box.points.size() + 2.9e6 / 320.0 / 5.0);
+  const auto named = std::find_if(r.stats.targetsNotMet.begin(), r.stats.targetsNotMet.end(),
+    [](const std::string& m) { return m.find("GB of memory holds") != std::string::npos; });
+  EXPECT_NE(named, r.stats.targetsNotMet.end());
+}
+
 TEST(Adapt, RejectsInvertedInputWithAMessage)
 {
   testmesh::Mesh box = testmesh::box(2, 2, 2);
