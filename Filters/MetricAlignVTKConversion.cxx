@@ -11,6 +11,7 @@
 #include "vtkDataArrayRange.h"
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -299,6 +300,20 @@ TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vect
   }
   CellArrays arrays{ offsets.data(), connectivity.data(), types.data(),
     static_cast<std::size_t>(numCells) };
+  // Ghost cells (another piece's, or blanked) are not part of this grid's domain.
+  std::vector<unsigned char> otherPieces;
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  if (ghosts && ghosts->GetNumberOfValues() == numCells)
+  {
+    otherPieces.resize(static_cast<std::size_t>(numCells));
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      otherPieces[static_cast<std::size_t>(c)] =
+        (ghosts->GetValue(c) &
+          (vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL)) != 0;
+    }
+    arrays.otherPieces = otherPieces.data();
+  }
   // Polyhedra: their faces (VTK's face stream, ids mapped like the connectivity's).
   std::vector<std::int64_t> faceStream, faceLocations;
   vtkIdTypeArray* faces = grid->GetFaces();

@@ -2,6 +2,7 @@
 
 #include "MetricAlignArrayNames.h"
 #include "MetricAlignVTKConversion.h"
+#include "mesh/CoincidentPoints.h"
 #include "metric/HessianRecovery.h"
 #include "metric/MultiscaleMetric.h"
 
@@ -226,7 +227,13 @@ int vtkMetricFromField::RequestData(
   }
 
   this->SetProgressText("tetrahedralising the input");
-  const TetrahedralizeResult cells = toCoreTetrahedra(input);
+  // Copies of shared points (blocks appended without merging, a parallel solver's pieces) are
+  // read as one point, as the mesher does: apart, each copy saw a one-sided patch (H_xx = +-53
+  // across the seam of two blocks for a field whose merged Hessian is +-0.2 there).
+  const std::vector<Vec3> inputPoints = toCorePoints(input->GetPoints());
+  const WeldResult weld =
+    findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
+  const TetrahedralizeResult cells = toCoreTetrahedra(input, &weld.canonical);
   if (!cells.ok)
   {
     vtkErrorMacro("Cannot use the input cells: " << cells.message);
@@ -256,6 +263,10 @@ int vtkMetricFromField::RequestData(
         return 0;
       }
       hessians[k] = std::move(r.hessians);
+      for (std::size_t i = 0; i < weld.canonical.size(); ++i)
+      {
+        hessians[k][i] = hessians[k][static_cast<std::size_t>(weld.canonical[i])];
+      }
     }
     MultiscaleOptions options;
     options.p = this->P;
@@ -286,6 +297,17 @@ int vtkMetricFromField::RequestData(
     }
     output->ShallowCopy(input);
     m.metrics.resize(cells.numInputPoints);
+    for (std::size_t i = 0; i < weld.canonical.size(); ++i)
+    {
+      m.metrics[i] = m.metrics[static_cast<std::size_t>(weld.canonical[i])]; // graded copies too
+    }
+    if (weld.weldedPoints > 0)
+    {
+      vtkWarningMacro(<< weld.weldedPoints
+                      << " input points coincide with other points (cells carrying their own "
+                         "copies of shared points): each copy has the metric recovered from "
+                         "the cells around all of them.");
+    }
     output->GetPointData()->AddArray(toVTKMetrics(m.metrics, this->ArrayName));
     output->GetPointData()->SetActiveTensors(this->ArrayName);
     vtkNew<vtkDoubleArray> hessian;

@@ -10,7 +10,8 @@
         cells through their corner points, with a warning) with a metric point tensor array; the
         metric is interpolated (log-Euclidean) from it at every new point. Coincident input
         points (cells carrying their own copies of shared points) are merged first, with a
-        warning, so the domain is meshed as one piece. The boundary is
+        warning, so the domain is meshed as one piece; ghost cells (vtkGhostType
+        DUPLICATECELL or HIDDENCELL: another piece's cells) are skipped. The boundary is
         adapted too (its points stay on the input surface; ridges and corners are kept exactly);
         regions given by an integer cell array keep their interfaces. Output 0: the tetrahedral
         grid with the interpolated "Metric" point array, "RegionId" cell data when the input has

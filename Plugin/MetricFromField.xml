@@ -12,6 +12,9 @@
         C = integral of sqrt(det M) meets the target within 2% with the bounds, the intersection
         with additional fields and the gradation applied. Directions where the Hessian is zero
         get the size H Max (a constant or linear field gives a uniform metric, with a warning).
+        Coincident points (cells carrying their own copies of shared points) are read as one,
+        so each copy gets the Hessian of the cells around all of them; ghost cells (another
+        piece's, vtkGhostType) are left out of the fits.
         Output: the input plus the point arrays "Metric" (6 components XX, YY, ZZ, XY, YZ, XZ,
         the active tensors) and "Hessian" (of the first field); field data "MetricComplexity"
         (achieved), "MetricTargetComplexity", "MetricPredictedVertices" (about sqrt(2) C) and

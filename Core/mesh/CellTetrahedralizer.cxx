@@ -663,6 +663,11 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   static constexpr std::array<int, 8> kHexFromVoxel{ { 0, 1, 3, 2, 4, 5, 7, 6 } };
   for (std::size_t c = 0; c < cells.numCells; ++c)
   {
+    if (cells.otherPieces && cells.otherPieces[c] != 0)
+    {
+      ++result.otherPiecesCells;
+      continue;
+    }
     unsigned char type = cells.types[c];
     const int dim = cellDimension(type);
     if (dim >= 0 && dim < 3)
@@ -727,6 +732,8 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
   std::ostringstream summary;
   appendCount(summary, malformed, "malformed cells ignored");
   appendCount(summary, result.skippedCells, "non-3D cells skipped");
+  appendCount(summary, result.otherPiecesCells,
+    "ghost cells skipped (cells another piece owns: meshed twice they would overlap)");
   appendCount(summary, result.unsupportedCells, "unsupported 3D cells ignored");
   appendCount(summary, result.linearisedCells,
     "higher-order cells meshed through their corner points (curved edges and faces taken "

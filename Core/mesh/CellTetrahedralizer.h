@@ -60,6 +60,9 @@ struct CellArrays
   const std::int64_t* faceStream = nullptr;
   const std::int64_t* faceLocations = nullptr;
   std::size_t faceStreamSize = 0;
+  /// Cells another piece owns (nonzero: skipped), e.g. a parallel solver's ghost layer; null:
+  /// none. Meshed as well they would overlap their owners' cells.
+  const unsigned char* otherPieces = nullptr;
 };
 
 /// \brief Output tets plus what happened to the input cells.
@@ -70,6 +73,7 @@ struct TetrahedralizeResult
   TetMesh mesh;
   std::vector<std::int64_t> parentCell; ///< input cell of each tet
   std::size_t skippedCells = 0;         ///< non-3D cells (vertices, lines, triangles, quads, ...)
+  std::size_t otherPiecesCells = 0;     ///< cells flagged in CellArrays::otherPieces: skipped
   std::size_t unsupportedCells = 0;     ///< 3D of no known kind (a polyhedron without its faces)
   std::size_t linearisedCells = 0; ///< higher-order cells (quadratic, Lagrange, Bezier) used by
                                    ///< their corner points: curved edges and faces made straight

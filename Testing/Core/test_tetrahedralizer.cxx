@@ -485,3 +485,23 @@ TEST(Tetrahedralizer, PrismsFollowTheRule)
     EXPECT_EQ(c.boundaryFaces, static_cast<std::size_t>(2 * (n - 2) + 2 * n));
   }
 }
+
+// A parallel solver's ghost layer: cells the caller flags as another piece's make no tets.
+TEST(Tetrahedralizer, CellsOfOtherPiecesAreSkippedAndCounted)
+{
+  const std::vector<Vec3> points = { Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1),
+    Vec3(1, 1, 1) };
+  CellList cells;
+  cells.add(10, { 0, 1, 2, 3 }); // VTK_TETRA
+  cells.add(10, { 1, 2, 3, 4 });
+  cells.add(10, { 1, 2, 3, 4 }); // the ghost copy of the second one
+  const std::vector<unsigned char> otherPieces = { 0, 0, 1 };
+  CellArrays arrays = cells.arrays();
+  arrays.otherPieces = otherPieces.data();
+  const TetrahedralizeResult r = tetrahedralizeCells(points, arrays);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.mesh.tets.size(), 2u);
+  EXPECT_EQ(r.otherPiecesCells, 1u);
+  EXPECT_EQ(r.parentCell, (std::vector<std::int64_t>{ 0, 1 }));
+  EXPECT_NE(r.message.find("1 ghost cells skipped"), std::string::npos) << r.message;
+}
