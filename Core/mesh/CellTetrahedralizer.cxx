@@ -306,16 +306,65 @@ bool contains(const Polygon& f, int id)
   return std::find(f.v.begin(), f.v.begin() + f.size, id) != f.v.begin() + f.size;
 }
 
-/// Fans face f from its smallest id and cones every triangle to `apex`; the tet
-/// (a, c, b, apex) is positive when (a, b, c) is outward and apex inside.
-void coneFace(const Polygon& f, int apex, std::vector<std::array<int, 4>>& tets)
+/// True when the fan of f from its vertex at index m has a flat triangle (sine of its angle at
+/// the fan's vertex below 1e-10).
+bool fanHasFlatTriangle(const Polygon& f, int m, const std::vector<Vec3>& points)
+{
+  const auto at = [&](int k)
+  { return points[static_cast<std::size_t>(f.v[static_cast<std::size_t>((m + k) % f.size)])]; };
+  const Vec3& a = at(0);
+  for (int k = 1; k + 1 < f.size; ++k)
+  {
+    const Vec3 u = at(k) - a, w = at(k + 1) - a;
+    if (!(u.cross(w).norm() > 1e-10 * u.norm() * w.norm()))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// Index in f of the vertex its fan starts from: the smallest id whose fan has no flat
+/// triangle, else the smallest id. The same for every cell sharing the face (it depends on the
+/// ids and points only), so the cells conform. A corner at the end of a run of collinear
+/// points (a hanging node on a polyhedron's edge, OpenFOAM's refinement interfaces) fanned a
+/// zero-area triangle, whose dropped tet left the cell's inner face over it unmatched: a crack.
+int fanStart(const Polygon& f, const std::vector<Vec3>& points)
+{
+  const auto first = f.v.begin();
+  int best = static_cast<int>(std::min_element(first, first + f.size) - first);
+  if (f.size < 4 || !fanHasFlatTriangle(f, best, points))
+  {
+    return best;
+  }
+  std::array<int, kMaxFaceVertices> order{};
+  for (int k = 0; k < f.size; ++k)
+  {
+    order[static_cast<std::size_t>(k)] = k;
+  }
+  std::sort(order.begin(), order.begin() + f.size,
+    [&](int x, int y)
+    { return f.v[static_cast<std::size_t>(x)] < f.v[static_cast<std::size_t>(y)]; });
+  for (int k = 1; k < f.size; ++k)
+  {
+    if (!fanHasFlatTriangle(f, order[static_cast<std::size_t>(k)], points))
+    {
+      return order[static_cast<std::size_t>(k)];
+    }
+  }
+  return best;
+}
+
+/// Fans face f (fanStart) and cones every triangle to `apex`; the tet (a, c, b, apex) is
+/// positive when (a, b, c) is outward and apex inside.
+void coneFace(const Polygon& f, int apex, const std::vector<Vec3>& points,
+  std::vector<std::array<int, 4>>& tets)
 {
   if (f.size < 3)
   {
     return;
   }
-  const auto first = f.v.begin();
-  const int m = static_cast<int>(std::min_element(first, first + f.size) - first);
+  const int m = fanStart(f, points);
   const auto at = [&](int k) { return f.v[static_cast<std::size_t>((m + k) % f.size)]; };
   for (int k = 1; k + 1 < f.size; ++k)
   {
@@ -441,7 +490,7 @@ private:
     {
       if (!contains(f, apex))
       {
-        coneFace(f, apex, tets_);
+        coneFace(f, apex, points_, tets_);
       }
     }
     const Vec3 none = Vec3::Zero();
@@ -452,21 +501,32 @@ private:
       ++result_.degenerateCells;
       return;
     }
-    if (cone.positive == 0 || cone.negative == 0)
+    const bool oneSign = cone.positive == 0 || cone.negative == 0;
+    if (oneSign && cone.zero == 0)
     {
       emit(cone, none, cell, false);
       return;
     }
-    // Not star-shaped from its smallest vertex: cone every face from the centroid.
+    // Not star-shaped from its smallest vertex: cone every face from the centroid. Also when
+    // the vertex is only weakly so, in the plane of faces it is not on (a polyhedron whose
+    // side is split into coplanar faces to match finer neighbours): their flat tets would be
+    // dropped and the cone would show that side as one fan, not as those faces: a crack.
     const Vec3 centroid = vertexCentroid(ids);
     std::vector<std::array<int, 4>> coneTets;
     coneTets.swap(tets_);
     tets_.clear();
     for (const Polygon& f : faces_)
     {
-      coneFace(f, -2, tets_);
+      coneFace(f, -2, points_, tets_);
     }
     const SignCount star = classify(tets_, points_, centroid, zeroVolume, volumes_);
+    if (oneSign && !((star.positive == 0) != (star.negative == 0) && star.zero < cone.zero))
+    {
+      tets_.swap(coneTets);
+      classify(tets_, points_, none, zeroVolume, volumes_);
+      emit(cone, none, cell, false);
+      return;
+    }
     if ((star.positive == 0) != (star.negative == 0))
     {
       emit(star, centroid, cell, true);
@@ -739,7 +799,8 @@ TetrahedralizeResult tetrahedralizeCells(const std::vector<Vec3>& points, const 
     "higher-order cells meshed through their corner points (curved edges and faces taken "
     "straight)");
   appendCount(summary, result.invertedCells, "inverted cells re-oriented");
-  appendCount(summary, result.steinerPoints, "non-convex cells split with a centroid point");
+  appendCount(summary, result.steinerPoints,
+    "cells split with a centroid point (non-convex, or not strictly star-shaped from a vertex)");
   appendCount(summary, result.badCells, "badly twisted cells (partly dropped)");
   appendCount(summary, result.degenerateCells, "flat or collapsed cells without volume");
   appendCount(summary, result.degenerateTets, "degenerate tets dropped");

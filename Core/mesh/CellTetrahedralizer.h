@@ -4,13 +4,16 @@
 ///
 /// Rule (after Dompierre et al., "How to subdivide pyramids, prisms and hexahedra into
 /// tetrahedra"): every polygonal face is fanned from its smallest global vertex id (for a quad:
-/// the diagonal through the smallest id). Two cells sharing a face therefore split it the same
-/// way. A cell is then coned from its own smallest vertex v over the triangles of the faces
-/// that do not contain v; the faces that contain v are fanned from v, which is their smallest
-/// vertex too, so the rule holds on every face. For convex cells this never needs a Steiner
-/// point: tet 1, pyramid 2, wedge 3, hexahedron/voxel 6, n-gonal prism 3(n-2) tets.
-/// Cells that are not star-shaped from v (warped or non-convex) are instead coned from their
-/// vertex centroid, which is appended to the points (a Steiner point).
+/// the diagonal through the smallest id), or, when that fan has a flat triangle (a polyhedron's
+/// face with a hanging node on an edge: a collinear run), from the next smallest id whose fan
+/// has none. Two cells sharing a face therefore split it the same way. A cell is then coned
+/// from its own smallest vertex v over the triangles of the faces that do not contain v; the
+/// faces that contain v are fanned from v, which is their smallest vertex too, so the rule
+/// holds on every face. For convex cells this never needs a Steiner point: tet 1, pyramid 2,
+/// wedge 3, hexahedron/voxel 6, n-gonal prism 3(n-2) tets. Cells that are not strictly
+/// star-shaped from v (warped or non-convex, or v in the plane of faces it is not on, or on a
+/// collinear run) are instead coned from their vertex centroid, which is appended to the
+/// points (a Steiner point).
 ///
 /// VTK vertex orderings used (VTK's own, positive cells):
 ///   tetra   0..3, (p1-p0)x(p2-p0) points towards p3;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 #include <set>
@@ -504,4 +505,72 @@ TEST(Tetrahedralizer, CellsOfOtherPiecesAreSkippedAndCounted)
   EXPECT_EQ(r.otherPiecesCells, 1u);
   EXPECT_EQ(r.parentCell, (std::vector<std::int64_t>{ 0, 1 }));
   EXPECT_NE(r.message.find("1 ghost cells skipped"), std::string::npos) << r.message;
+}
+
+// OpenFOAM's refinement interface: a coarse cell [0,1]^3 next to four cells of half its size,
+// written as a polyhedron whose side x = 1 is the four small cells' faces and whose four other
+// sides carry the hanging node on their x = 1 edge. The points on x = 1 come first, so the
+// smallest id is in the plane of faces it is not on, and a side's fan from its smallest id
+// ran along the collinear run (1,0,0)-(1,0,0.5)-(1,0,1). Both left a crack along x = 1.
+TEST(Tetrahedralizer, ARefinementInterfacePolyhedronConformsToItsSmallNeighbours)
+{
+  std::vector<Vec3> points;
+  std::map<std::array<int, 3>, std::int64_t> idOf; // in halves: (2x, 2y, 2z)
+  auto add = [&](int i, int j, int k)
+  {
+    idOf[{ i, j, k }] = static_cast<std::int64_t>(points.size());
+    points.emplace_back(0.5 * i, 0.5 * j, 0.5 * k);
+  };
+  for (int i : { 2, 3, 0 })
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k)
+        if (i != 0 || (j != 1 && k != 1))
+          add(i, j, k);
+  auto id = [&](int i, int j, int k) { return idOf.at({ i, j, k }); };
+  CellList cells;
+  std::vector<std::int64_t> stream, locations;
+  for (int j = 0; j < 2; ++j)
+  {
+    for (int k = 0; k < 2; ++k)
+    {
+      locations.push_back(-1);
+      cells.add(kVtkHexahedron,
+        { id(2, j, k), id(3, j, k), id(3, j + 1, k), id(2, j + 1, k), id(2, j, k + 1),
+          id(3, j, k + 1), id(3, j + 1, k + 1), id(2, j + 1, k + 1) });
+    }
+  }
+  const std::vector<std::vector<std::int64_t>> faces = { { id(0, 0, 0), id(0, 0, 2), id(0, 2, 2),
+                                                           id(0, 2, 0) },  // x = 0
+    { id(2, 0, 0), id(2, 1, 0), id(2, 1, 1), id(2, 0, 1) },                // x = 1
+    { id(2, 1, 0), id(2, 2, 0), id(2, 2, 1), id(2, 1, 1) },                //
+    { id(2, 0, 1), id(2, 1, 1), id(2, 1, 2), id(2, 0, 2) },                //
+    { id(2, 1, 1), id(2, 2, 1), id(2, 2, 2), id(2, 1, 2) },                //
+    { id(0, 0, 0), id(2, 0, 0), id(2, 0, 1), id(2, 0, 2), id(0, 0, 2) },   // y = 0
+    { id(0, 2, 0), id(0, 2, 2), id(2, 2, 2), id(2, 2, 1), id(2, 2, 0) },   // y = 1
+    { id(0, 0, 0), id(0, 2, 0), id(2, 2, 0), id(2, 1, 0), id(2, 0, 0) },   // z = 0
+    { id(0, 0, 2), id(2, 0, 2), id(2, 1, 2), id(2, 2, 2), id(0, 2, 2) } }; // z = 1
+  locations.push_back(static_cast<std::int64_t>(stream.size()));
+  stream.push_back(static_cast<std::int64_t>(faces.size()));
+  std::vector<std::int64_t> all;
+  for (const auto& f : faces)
+  {
+    stream.push_back(static_cast<std::int64_t>(f.size()));
+    stream.insert(stream.end(), f.begin(), f.end());
+    all.insert(all.end(), f.begin(), f.end());
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  cells.add(kVtkPolyhedron, all);
+  CellArrays arrays = cells.arrays();
+  arrays.faceStream = stream.data();
+  arrays.faceLocations = locations.data();
+  arrays.faceStreamSize = stream.size();
+  const TetrahedralizeResult r = tetrahedralizeCells(points, arrays);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(r.degenerateTets, 0u) << r.message;
+  const MeshCheck c = checkMesh(r.mesh);
+  EXPECT_NEAR(c.volume, 1.5, 1e-12);
+  // The box [0, 1.5] x [0, 1]^2 only: x = 0 (2), the coarse sides (4 x 3), the small cells'
+  // x = 1.5 side (8) and their other outer sides (4 x 4). A crack adds faces on x = 1.
+  EXPECT_EQ(c.boundaryFaces, 2u + 12u + 8u + 16u);
 }
