@@ -20,6 +20,14 @@ constexpr const char* AlignmentMax = "AlignmentAngleMax";   ///< degrees
 constexpr const char* Orthogonality = "OrthogonalityDeviation"; ///< degrees
 constexpr const char* AlignedEdges = "AlignedEdgeCount";
 
+// Cell data of the mesher's outputs (and its default input region arrays)
+constexpr const char* RegionId = "RegionId";             ///< output 0: the tets' region
+constexpr const char* BoundaryRegion = "BoundaryRegion"; ///< output 1: the boundary triangles' id
+
+// Cell and point data of Gamma meshes (.mesh/.meshb) read or written
+constexpr const char* GammaReference =
+  "Ref"; ///< Gamma references: tets, triangles, edges, vertices
+
 // Field data
 constexpr const char* SummaryJson = "MetricQualitySummaryJSON";
 constexpr const char* EdgesInBand = "EdgesInBandFraction";

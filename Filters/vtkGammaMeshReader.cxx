@@ -26,7 +26,7 @@ vtkStandardNewMacro(vtkGammaMeshReader);
 
 namespace
 {
-constexpr const char* kRef = "Ref";
+constexpr const char* kRef = metricalign::names::GammaReference;
 constexpr const char* kCorner = "Corner";
 constexpr const char* kRidge = "Ridge";
 

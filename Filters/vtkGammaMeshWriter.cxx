@@ -23,7 +23,7 @@ vtkStandardNewMacro(vtkGammaMeshWriter);
 
 namespace
 {
-constexpr const char* kRef = "Ref";
+constexpr const char* kRef = metricalign::names::GammaReference;
 constexpr const char* kCorner = "Corner";
 constexpr const char* kRidge = "Ridge";
 
@@ -84,7 +84,13 @@ std::string toGammaMesh(vtkUnstructuredGrid* grid, metricalign::GammaMesh& mesh)
       mesh.corners.push_back(static_cast<int>(i));
     }
   }
+  // Without Gamma references, the mesher's regions become the tets' references and its
+  // boundary ids the triangles' (an adapted .vtu converted for mmg keeps its regions).
   vtkDataArray* cellRefs = grid->GetCellData()->GetArray(kRef);
+  vtkDataArray* tetRefs =
+    cellRefs ? cellRefs : grid->GetCellData()->GetArray(metricalign::names::RegionId);
+  vtkDataArray* triangleRefs =
+    cellRefs ? cellRefs : grid->GetCellData()->GetArray(metricalign::names::BoundaryRegion);
   vtkDataArray* ridges = grid->GetCellData()->GetArray(kRidge);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
@@ -92,7 +98,10 @@ std::string toGammaMesh(vtkUnstructuredGrid* grid, metricalign::GammaMesh& mesh)
     const int type = grid->GetCellType(c);
     grid->GetCellPoints(c, ids);
     const auto id = [&ids](int k) { return static_cast<int>(ids->GetId(k)); };
-    const int ref = toRef(cellRefs, c);
+    const int ref = toRef(type == VTK_TETRA ? tetRefs
+        : type == VTK_TRIANGLE              ? triangleRefs
+                                            : cellRefs,
+      c);
     const vtkIdType expected = type == VTK_TETRA ? 4 : type == VTK_TRIANGLE ? 3 : 2;
     if ((type == VTK_TETRA || type == VTK_TRIANGLE || type == VTK_LINE) &&
       ids->GetNumberOfIds() != expected)

@@ -154,7 +154,7 @@ vtkSmartPointer<vtkPolyData> toVTKBoundary(const AdaptResult& result)
   surface->SetPoints(points);
   surface->SetPolys(triangles);
   vtkNew<vtkIntArray> tags;
-  tags->SetName("BoundaryRegion");
+  tags->SetName(metricalign::names::BoundaryRegion);
   tags->SetNumberOfTuples(static_cast<vtkIdType>(result.boundaryFaces.size()));
   for (std::size_t f = 0; f < result.boundaryFaces.size(); ++f)
   {
@@ -171,8 +171,8 @@ vtkMetricAlignedMesher::vtkMetricAlignedMesher()
   this->SetNumberOfOutputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::TENSORS);
-  this->SetRegionArrayName("RegionId");
-  this->SetBoundaryRegionArrayName("BoundaryRegion");
+  this->SetRegionArrayName(metricalign::names::RegionId);
+  this->SetBoundaryRegionArrayName(metricalign::names::BoundaryRegion);
 }
 
 vtkMetricAlignedMesher::~vtkMetricAlignedMesher()

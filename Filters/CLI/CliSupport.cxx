@@ -174,7 +174,7 @@ vtkSmartPointer<vtkUnstructuredGrid> readGrid(const std::string& path)
     {
       throw std::runtime_error("no multiblock data could be read from " + path);
     }
-    const MergedBlocks merged = mergeVolumeBlocks(blocks, "RegionId", "BoundaryRegion");
+    const MergedBlocks merged = mergeVolumeBlocks(blocks, names::RegionId, names::BoundaryRegion);
     if (merged.volumeBlocks == 0)
     {
       throw std::runtime_error(path + " has no block with 3D cells");

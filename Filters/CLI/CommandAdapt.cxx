@@ -6,6 +6,7 @@
 #include "vtkMetricAlignedMesher.h"
 #include "vtkMetricMeshQuality.h"
 
+#include "vtkCellData.h"
 #include "vtkDataObject.h"
 #include "vtkNew.h"
 #include "vtkUnstructuredGrid.h"
@@ -20,6 +21,30 @@ namespace metricalign
 {
 namespace cli
 {
+
+namespace
+{
+/// --regions / --boundary-regions, by default the mesher's own names; a Gamma mesh converted
+/// to .vtu (`metricalign convert`) carries its tet and triangle references as "Ref", which
+/// then serves as both, so that its regions and boundary references survive the adaptation.
+void selectRegionArrays(
+  vtkMetricAlignedMesher* mesher, vtkUnstructuredGrid* grid, const Arguments& args)
+{
+  std::string regions = args.get("--regions", mesher->GetRegionArrayName());
+  std::string boundary = args.get("--boundary-regions", mesher->GetBoundaryRegionArrayName());
+  vtkCellData* cells = grid->GetCellData();
+  const bool named = args.has("--regions") || args.has("--boundary-regions");
+  if (!named && !cells->GetArray(regions.c_str()) && !cells->GetArray(boundary.c_str()) &&
+    cells->GetArray(names::GammaReference))
+  {
+    regions = boundary = names::GammaReference;
+    std::cerr << "note: the cell array '" << names::GammaReference
+              << "' (Gamma mesh references) is taken as the regions and boundary regions\n";
+  }
+  mesher->SetRegionArrayName(regions.c_str());
+  mesher->SetBoundaryRegionArrayName(boundary.c_str());
+}
+} // namespace
 
 int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
 {
@@ -57,6 +82,7 @@ int runAdaptCommand(const Arguments& args, CollectingOutputWindow* log)
   if (args.has("--max-iterations"))
     mesher->SetMaximumIterations(static_cast<int>(args.number("--max-iterations", 30)));
   mesher->SetKeepInputBoundary(args.has("--keep-boundary"));
+  selectRegionArrays(mesher, grid, args);
   mesher->SetRefillLattice(!args.has("--single-fill"));
   mesher->SetWallTraces(!args.has("--no-wall-traces"));
   mesher->SetAllowLargeOutput(args.has("--allow-large"));

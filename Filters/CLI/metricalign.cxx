@@ -19,7 +19,7 @@ const Command kCommands[] = {
     "metricalign adapt IN [--metric ARRAY] -o OUT.vtu [--placement standard|aligned|orthogonal]\n"
     "            [--input-points auto|replace|keep] [--json FILE] [--feature-angle DEG]\n"
     "            [--keep-boundary] [--single-fill] [--no-wall-traces] [--gradation B]\n"
-    "            [--max-iterations N]\n"
+    "            [--max-iterations N] [--regions ARRAY] [--boundary-regions ARRAY]\n"
     "            [--allow-large] [--quality] [--repair] [--progress]",
     runAdaptCommand },
   { "analytic",

@@ -210,4 +210,58 @@ run("convert", "cli.meshb", "cli_ascii.mesh", "--version", "1")
 with open("cli_ascii.mesh") as f:
     T.check(f.read().startswith("MeshVersionFormatted 1"), "--version 1 not honoured")
 
+
+# 5. Regions through Gamma files: a two-region mesh's RegionId becomes its tets' references,
+# and an adaptation of the mesh converted back takes those references as its regions.
+def write_vtu(grid, path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(grid)
+    T.check(w.Write() == 1, "cannot write " + path)
+
+
+def region_volumes(grid, name):
+    from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputData(grid)
+    sizes.Update()
+    volume = sizes.GetOutput().GetCellData().GetArray("Volume")
+    regions = grid.GetCellData().GetArray(name)
+    T.check(regions is not None, "no %s cell array" % name)
+    out = {}
+    for c in range(grid.GetNumberOfCells()):
+        r = int(regions.GetTuple1(c))
+        out[r] = out.get(r, 0.0) + volume.GetTuple1(c)
+    return out
+
+
+from vtkmodules.vtkCommonCore import vtkIntArray
+grid = read_vtu("box.vtu")
+regions = vtkIntArray()
+regions.SetName("RegionId")
+for c in range(grid.GetNumberOfCells()):
+    ids = grid.GetCell(c).GetPointIds()
+    x = sum(grid.GetPoint(ids.GetId(k))[0] for k in range(4)) / 4.0
+    regions.InsertNextValue(1 if x < 1.0 / 3.0 else 2)
+grid.GetCellData().AddArray(regions)
+write_vtu(grid, "regions.vtu")
+run("analytic", "regions.vtu", "--kind", "uniform", "--h", "0.25", "-o", "regions_metric.vtu")
+run("convert", "regions_metric.vtu", "regions.meshb")
+run("convert", "regions.meshb", "regions_back.vtu")
+back = read_vtu("regions_back.vtu")
+T.check(array(back, "cells", "Ref") == [(float(regions.GetValue(c)),)
+                                        for c in range(grid.GetNumberOfCells())],
+        "RegionId did not become the tets' references")
+result = subprocess.run([CLI, "adapt", "regions_back.vtu", "--metric", "Metric", "-o",
+                         "regions_adapted.vtu", "--placement", "standard"],
+                        capture_output=True, text=True)
+T.check(result.returncode == 0, "adapt of the converted mesh: " + result.stderr)
+T.check("'Ref' (Gamma mesh references) is taken as the regions" in result.stderr,
+        "adapt did not say it took Ref as the regions: " + result.stderr)
+volumes = region_volumes(read_vtu("regions_adapted.vtu"), "Ref")  # named as on input
+T.check(sorted(volumes) == [1, 2], "regions after adaptation: %s" % volumes)
+T.check(abs(volumes[1] - 1.0 / 3.0) < 1e-9 and abs(volumes[2] - 2.0 / 3.0) < 1e-9,
+        "region volumes changed: %s" % volumes)
+
 print("test_gamma_io: OK")
