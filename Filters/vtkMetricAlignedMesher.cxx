@@ -9,6 +9,7 @@
 #include "adapt/MeshAdapter.h"
 #include "mesh/BackgroundMesh.h"
 #include "mesh/CoincidentPoints.h"
+#include "mesh/HangingNodes.h"
 #include "metric/MetricGradation.h"
 #include "metric/MetricInterpolation.h"
 #include "quality/MeshQuality.h"
@@ -292,6 +293,19 @@ int vtkMetricAlignedMesher::RequestData(
       << " input points coincide with other points (cells carrying their own copies of shared "
          "points); the copies were merged so the domain is meshed as one piece, without an "
          "internal crack.");
+  }
+  const HangingNodes hanging = findHangingNodes(cells.mesh);
+  if (hanging.count > 0)
+  {
+    const Vec3& p = cells.mesh.points[static_cast<std::size_t>(hanging.example)];
+    vtkWarningMacro(<< hanging.count
+                    << " input boundary points lie on other boundary faces (hanging "
+                       "nodes, e.g. point "
+                    << hanging.example << " at (" << p[0] << ", " << p[1] << ", " << p[2]
+                    << ")): cells there do not share their faces with their neighbours, so "
+                       "the input has an internal crack, which the output keeps as boundary. "
+                       "Give the coarser cells the hanging nodes (as polyhedra whose faces "
+                       "carry them) to mesh the domain as one piece.");
   }
   completeSteinerMetrics(cells.mesh, metrics);
   if (this->Gradation > 0.0)
