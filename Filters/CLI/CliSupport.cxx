@@ -107,18 +107,24 @@ double Arguments::number(const std::string& key, double fallback) const
 
 Arguments parseArguments(int argc, char** argv, int first)
 {
+  // "-x" but not a negative number such as "-1" or "-.5".
+  auto isOption = [](const std::string& a)
+  {
+    return a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])) &&
+      a[1] != '.';
+  };
   Arguments args;
   for (int i = first; i < argc; ++i)
   {
     const std::string a = argv[i];
-    const bool isOption =
-      a.size() > 1 && a[0] == '-' && !std::isdigit(static_cast<unsigned char>(a[1])) && a[1] != '.';
-    if (!isOption)
+    if (!isOption(a))
     {
       args.positional.push_back(a);
       continue;
     }
-    const bool hasValue = i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0;
+    // A flag followed by another option has no value: "--keep-boundary -o out.vtu" took "-o"
+    // as the flag's value and out.vtu as a second input.
+    const bool hasValue = i + 1 < argc && !isOption(argv[i + 1]);
     args.options[a] = hasValue ? argv[++i] : "1";
   }
   return args;

@@ -1,6 +1,7 @@
 """`metricalign adapt --progress` prints the mesher's stages with their progress and elapsed
 time on stderr, in order, ending at 100%, and leaves stdout to the JSON summary; without
-`--progress` stderr carries no progress lines."""
+`--progress` stderr carries no progress lines. A flag followed by another option takes no value
+(`--keep-boundary -o OUT` once read -o as the flag's value and OUT as a second input)."""
 import json
 import os
 import re
@@ -43,4 +44,10 @@ T.check(percents == sorted(percents), "progress goes backwards: %r" % percents)
 T.check(seconds == sorted(seconds), "elapsed time goes backwards: %r" % seconds)
 T.check(percents[-1] == 100, "progress does not end at 100%%: %r" % percents)
 T.check(not adapt(), "progress lines printed without --progress")
+flagged = os.path.join(work, "flagged.vtu")
+result = subprocess.run([CLI, "adapt", start, "--metric", "Metric", "--keep-boundary", "-o", flagged,
+                         "--placement", "standard", "--max-iterations", "1"],
+                        capture_output=True, text=True)
+T.check(result.returncode == 0 and os.path.exists(flagged),
+        "a flag before -o: " + result.stderr)
 print("progress lines:", len(lines), stages)
