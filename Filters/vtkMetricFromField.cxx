@@ -4,6 +4,7 @@
 #include "MetricAlignVTKConversion.h"
 #include "mesh/CoincidentPoints.h"
 #include "metric/HessianRecovery.h"
+#include "metric/MetricInterpolation.h"
 #include "metric/MultiscaleMetric.h"
 
 #include "vtkCellData.h"
@@ -103,6 +104,57 @@ void extendToSteinerPoints(
       s += values[static_cast<std::size_t>(ids[j])];
     }
     values[cells.numInputPoints + k] = count > 0 ? s / static_cast<double>(count) : 0.0;
+  }
+}
+
+/// Points no tet uses but a cell has (a higher-order cell's mid-edge and face nodes) take the
+/// log-Euclidean mean of the metrics of that cell's points that tets use (the first such cell
+/// in order), not the h_max of their zero Hessian.
+void giveUnusedCellPointsTheirCellsMetric(
+  vtkUnstructuredGrid* input, const TetrahedralizeResult& cells, std::vector<Metric>& metrics)
+{
+  std::vector<char> used(cells.mesh.points.size(), 0); // input points, then Steiner points
+  for (const auto& t : cells.mesh.tets)
+  {
+    for (int v : t)
+    {
+      used[static_cast<std::size_t>(v)] = 1;
+    }
+  }
+  std::vector<char> assigned(metrics.size(), 0);
+  std::vector<Metric> corners;
+  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  {
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    input->GetCellPoints(c, count, ids);
+    corners.clear();
+    bool anyUnused = false;
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      const std::size_t v = static_cast<std::size_t>(ids[k]);
+      if (v < used.size() && used[v])
+      {
+        corners.push_back(metrics[v]);
+      }
+      anyUnused = anyUnused || (v < used.size() && !used[v] && !assigned[v]);
+    }
+    if (!anyUnused || corners.empty())
+    {
+      continue;
+    }
+    const std::vector<double> weights(corners.size(), 1.0 / static_cast<double>(corners.size()));
+    const Metric mean =
+      interpolateLogEuclidean(corners.data(), weights.data(), static_cast<int>(corners.size()));
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      const std::size_t v = static_cast<std::size_t>(ids[k]);
+      if (v < used.size() && !used[v] && !assigned[v])
+      {
+        metrics[v] = mean;
+        assigned[v] = 1;
+      }
+    }
   }
 }
 
@@ -296,6 +348,7 @@ int vtkMetricFromField::RequestData(
       vtkWarningMacro(<< m.message << ".");
     }
     output->ShallowCopy(input);
+    giveUnusedCellPointsTheirCellsMetric(input, cells, m.metrics);
     m.metrics.resize(cells.numInputPoints);
     for (std::size_t i = 0; i < weld.canonical.size(); ++i)
     {

@@ -141,7 +141,11 @@ struct Problem
       {
         const Field& f = *fields[k];
         const PointEigen& pe = f.eigen[i];
-        const Vec3 e = lpEigenvalues(pe.mu, logD + std::log(f.scale), a, eMin, f.noise, ev.counts);
+        // Points of no tet (a quadratic cell's mid-edge nodes, orphans) are not counted as
+        // floored or zero-Hessian points: they are no part of the mesh the sizes are for.
+        FloorCounts notCounted;
+        const Vec3 e = lpEigenvalues(pe.mu, logD + std::log(f.scale), a, eMin, f.noise,
+          pointVolume[i] > 0.0 ? ev.counts : notCounted);
         const Metric mk = Metric::fromEigen(e, pe.R);
         m = k == 0 ? mk : intersect(m, mk);
       }
