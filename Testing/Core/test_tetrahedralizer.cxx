@@ -34,6 +34,36 @@ struct CellList
   }
 };
 
+/// Appends a polyhedron given by its faces (VTK's face-stream layout) to cells, stream and
+/// locations.
+void addPolyhedron(CellList& cells, std::vector<std::int64_t>& stream,
+  std::vector<std::int64_t>& locations, const std::vector<std::vector<std::int64_t>>& faces)
+{
+  locations.push_back(static_cast<std::int64_t>(stream.size()));
+  stream.push_back(static_cast<std::int64_t>(faces.size()));
+  std::vector<std::int64_t> all;
+  for (const auto& f : faces)
+  {
+    stream.push_back(static_cast<std::int64_t>(f.size()));
+    stream.insert(stream.end(), f.begin(), f.end());
+    all.insert(all.end(), f.begin(), f.end());
+  }
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  cells.add(kVtkPolyhedron, all);
+}
+
+/// The cells' arrays with the face stream of their polyhedra.
+CellArrays withFaces(const CellList& cells, const std::vector<std::int64_t>& stream,
+  const std::vector<std::int64_t>& locations)
+{
+  CellArrays arrays = cells.arrays();
+  arrays.faceStream = stream.data();
+  arrays.faceLocations = locations.data();
+  arrays.faceStreamSize = stream.size();
+  return arrays;
+}
+
 using Tri = std::array<int, 3>;
 
 Tri sorted(Tri t)
@@ -251,20 +281,7 @@ TEST(Tetrahedralizer, PolyhedraAreSplitThroughTheirFaces)
   CellList cells;
   std::vector<std::int64_t> stream, locations;
   auto addPolyhedron = [&](const std::vector<std::vector<std::int64_t>>& faces)
-  {
-    locations.push_back(static_cast<std::int64_t>(stream.size()));
-    stream.push_back(static_cast<std::int64_t>(faces.size()));
-    std::vector<std::int64_t> all;
-    for (const auto& f : faces)
-    {
-      stream.push_back(static_cast<std::int64_t>(f.size()));
-      stream.insert(stream.end(), f.begin(), f.end());
-      all.insert(all.end(), f.begin(), f.end());
-    }
-    std::sort(all.begin(), all.end());
-    all.erase(std::unique(all.begin(), all.end()), all.end());
-    cells.add(kVtkPolyhedron, all);
-  };
+  { ::addPolyhedron(cells, stream, locations, faces); };
   // Cube [0,1]^3: bottom outward, top inward, sides mixed.
   addPolyhedron({ { id(0, 0, 0), id(0, 1, 0), id(1, 1, 0), id(1, 0, 0) },
     { id(0, 0, 1), id(0, 1, 1), id(1, 1, 1), id(1, 0, 1) },
@@ -296,10 +313,7 @@ TEST(Tetrahedralizer, PolyhedraAreSplitThroughTheirFaces)
     prism.push_back({ a, a + 5, b + 5, b });
   }
   addPolyhedron(prism);
-  CellArrays arrays = cells.arrays();
-  arrays.faceStream = stream.data();
-  arrays.faceLocations = locations.data();
-  arrays.faceStreamSize = stream.size();
+  CellArrays arrays = withFaces(cells, stream, locations);
   const TetrahedralizeResult r = tetrahedralizeCells(points, arrays);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.unsupportedCells, 0u);
@@ -314,10 +328,7 @@ TEST(Tetrahedralizer, PolyhedraAreSplitThroughTheirFaces)
   locations.push_back(static_cast<std::int64_t>(stream.size()));
   stream.insert(stream.end(), { 9, 3, id(0, 0, 0), id(1, 0, 0), id(0, 1, 0) });
   cells.add(kVtkPolyhedron, { id(0, 0, 0), id(1, 0, 0), id(0, 1, 0) });
-  arrays = cells.arrays();
-  arrays.faceStream = stream.data();
-  arrays.faceLocations = locations.data();
-  arrays.faceStreamSize = stream.size();
+  arrays = withFaces(cells, stream, locations);
   const TetrahedralizeResult bad = tetrahedralizeCells(points, arrays);
   EXPECT_FALSE(bad.ok);
   EXPECT_NE(bad.message.find("polyhedron 3 has a malformed face list"), std::string::npos)
@@ -549,22 +560,8 @@ TEST(Tetrahedralizer, ARefinementInterfacePolyhedronConformsToItsSmallNeighbours
     { id(0, 2, 0), id(0, 2, 2), id(2, 2, 2), id(2, 2, 1), id(2, 2, 0) },   // y = 1
     { id(0, 0, 0), id(0, 2, 0), id(2, 2, 0), id(2, 1, 0), id(2, 0, 0) },   // z = 0
     { id(0, 0, 2), id(2, 0, 2), id(2, 1, 2), id(2, 2, 2), id(0, 2, 2) } }; // z = 1
-  locations.push_back(static_cast<std::int64_t>(stream.size()));
-  stream.push_back(static_cast<std::int64_t>(faces.size()));
-  std::vector<std::int64_t> all;
-  for (const auto& f : faces)
-  {
-    stream.push_back(static_cast<std::int64_t>(f.size()));
-    stream.insert(stream.end(), f.begin(), f.end());
-    all.insert(all.end(), f.begin(), f.end());
-  }
-  std::sort(all.begin(), all.end());
-  all.erase(std::unique(all.begin(), all.end()), all.end());
-  cells.add(kVtkPolyhedron, all);
-  CellArrays arrays = cells.arrays();
-  arrays.faceStream = stream.data();
-  arrays.faceLocations = locations.data();
-  arrays.faceStreamSize = stream.size();
+  addPolyhedron(cells, stream, locations, faces);
+  CellArrays arrays = withFaces(cells, stream, locations);
   const TetrahedralizeResult r = tetrahedralizeCells(points, arrays);
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(r.degenerateTets, 0u) << r.message;
