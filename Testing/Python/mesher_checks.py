@@ -113,8 +113,17 @@ class Reference:
 
     def __init__(self, grid, volume, feature_angle=30.0):
         self.volume = float(volume)
+        # Coincident points merged first, as the mesher merges them (within 1e-10 of the
+        # domain size): blocks written with their own copies of shared points would otherwise
+        # show their seams as boundary, with "corners" the mesher rightly does not keep.
+        from vtkmodules.vtkFiltersCore import vtkStaticCleanUnstructuredGrid
+        clean = vtkStaticCleanUnstructuredGrid()
+        clean.SetInputData(grid)
+        clean.ToleranceIsAbsoluteOff()
+        clean.SetTolerance(1e-10)
+        clean.RemoveUnusedPointsOff()
         surface = vtkDataSetSurfaceFilter()
-        surface.SetInputData(grid)
+        surface.SetInputConnection(clean.GetOutputPort())
         triangles = vtkTriangleFilter()
         triangles.SetInputConnection(surface.GetOutputPort())
         triangles.Update()
@@ -123,9 +132,18 @@ class Reference:
         self.points = points_of(poly)
         polys = poly.GetPolys()
         conn = vtk_to_numpy(polys.GetConnectivityArray()).astype(np.int64)
-        self.triangles = conn.reshape(-1, 3)
+        T = conn.reshape(-1, 3)
+        # Faces of collapsed cells (a degenerate hexahedron's on an O-grid axis) have no area:
+        # no boundary, no ridge.
+        P = self.points
+        area2 = np.einsum("ij,ij->i", *(2 * [np.cross(P[T[:, 1]] - P[T[:, 0]], P[T[:, 2]] - P[T[:, 0]])]))
         self.scale = scale_of(self.points)
+        self.triangles = T[area2 > (1e-12 * self.scale ** 2) ** 2]
         self.tol = 1e-9 * self.scale
+        # The mesher takes ridge turns of sine below 1e-6 as straight (round-off: BoundaryModel.h
+        # kRidgeTurnTolerance), so a ridge point may leave a nearly straight input ridge by
+        # that much of a run's length (a bump's 1e-8 bend collapsed 8e-9 off).
+        self.ridge_tol = 1e-6 * self.scale
         self._find_features(feature_angle)
 
     def _find_features(self, feature_angle):
@@ -314,11 +332,11 @@ def feature_failures(P, faces, reference):
     edges = unique_edges(faces)
     lost = []
     for a, b in reference.ridges:
-        lo, hi = np.minimum(a, b) - reference.tol, np.maximum(a, b) + reference.tol
+        lo, hi = np.minimum(a, b) - reference.ridge_tol, np.maximum(a, b) + reference.ridge_tol
         p, q = P[edges[:, 0]], P[edges[:, 1]]
         # Candidates: edges whose bounding box meets the ridge's (keeps this linear-ish).
         near = np.all((np.maximum(p, q) >= lo) & (np.minimum(p, q) <= hi), axis=1)
-        f = _covered_fraction(a, b, P, edges[near], reference.tol)
+        f = _covered_fraction(a, b, P, edges[near], reference.ridge_tol)
         if abs(f - 1.0) > 1e-9:
             lost.append((a.tolist(), b.tolist(), f))
     if lost:
