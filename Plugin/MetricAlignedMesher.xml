@@ -98,7 +98,8 @@
           metric (at least 90% of its edges in [1/sqrt2, sqrt2] and worst quality at least 0.05;
           for Orthogonal placement at least 85% in band and 40% of its edges aligned), as the previous
           pass of an adaptation loop does; otherwise removed and the volume re-placed by the
-          Placement strategy. Replace: always re-placed. Keep: always adapted in place. The
+          Placement strategy. Replace: always re-placed. Keep: always adapted in place (an
+          input that does not conform is then repaired as a re-placed mesh is). The
           summary says which happened ("input_points_kept") and the input's measured
           conformity ("input_edges_in_band", "input_quality_min", "input_aligned").
           Default Auto.

@@ -35,6 +35,8 @@ struct AdaptStats
   /// placementUsed is "input". Input conformity as measured before adapting (InputConformity.h;
   /// inputAligned -1 when not measured).
   bool inputPointsKept = false;
+  /// The input met Auto's conformity thresholds (InputConformity.h), whether or not it was kept.
+  bool inputConformed = false;
   double inputEdgesInBand = 0.0;
   double inputMinQuality = 0.0;
   double inputAligned = -1.0;

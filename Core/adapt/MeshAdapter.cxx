@@ -398,8 +398,9 @@ bool decideInputPoints(AdaptContext& ctx)
   stats.inputEdgesInBand = c.edgesInBand;
   stats.inputMinQuality = c.minUgawgQuality;
   stats.inputAligned = c.aligned;
+  stats.inputConformed = conformsEnough(c, orthogonal);
   stats.inputPointsKept = options.inputPoints == InputPoints::Keep ||
-    (options.inputPoints == InputPoints::Auto && conformsEnough(c, orthogonal));
+    (options.inputPoints == InputPoints::Auto && stats.inputConformed);
   if (stats.inputPointsKept)
   {
     stats.placementUsed = "input";

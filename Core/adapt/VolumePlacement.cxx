@@ -124,12 +124,15 @@ OptimizationBands optimizationBandsFor(const AdaptStats& stats, const AdaptOptio
   {
     bands = latticeOptimizationBands();
   }
-  if (stats.inputPointsKept)
+  if (stats.inputPointsKept && stats.inputConformed)
   {
     // A conforming input is adapted in place: smoothing may not push its edges out of the
     // collapse / split bands (after a re-placement it must, to repair). Polar-1 h0=0.001
     // standard, kept third pass: 92.1% -> 94.9% in band; cube-linear orthogonal: no edge
-    // below 0.4 any more.
+    // below 0.4 any more. An input kept by force (InputPoints::Keep) that does not conform
+    // must be repaired like a re-placed one: held to the bands, the cycles of a coarse
+    // two-block grid under a sharp layer made 2.4x the predicted tets with 59% in band in
+    // 21 s (65k tets for 68k predicted, 95% in band, 5 s without).
     bands.keepLengths = { bands.collapseBelow, bands.splitAbove };
   }
   return bands;

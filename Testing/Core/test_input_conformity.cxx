@@ -95,6 +95,22 @@ TEST(InputConformity, KeepAdaptsTheCoarseStartMeshByLocalOperationsOnly)
   EXPECT_GT(r.stats.edgesInBand, r.stats.inputEdgesInBand + 0.3);
 }
 
+TEST(InputConformity, KeepRepairsANonConformingInputWithoutTheConformingInputsLimits)
+{
+  // A coarse box kept by force under a graded layer: its cycles repair it as a re-placed mesh
+  // is repaired. Held to a conforming input's length limits they made 2.4x the predicted tets
+  // with 59% of edges in band (a two-block grid under a sharp layer).
+  const AnalyticMetric metric(AnalyticMetricKind::CubeLinear, 0.01, 0.2);
+  const testmesh::Mesh box = testmesh::box(4, 4, 4);
+  const AdaptResult r =
+    adapt(box.points, box.tets, metric, PointPlacement::Standard, InputPoints::Keep);
+  expectValidBox(r);
+  EXPECT_TRUE(r.stats.inputPointsKept);
+  EXPECT_FALSE(r.stats.inputConformed);
+  EXPECT_GT(r.stats.edgesInBand, 0.9);
+  EXPECT_LT(static_cast<double>(r.tets.size()), 1.5 * r.stats.predictedTets);
+}
+
 TEST(InputConformity, OrthogonalAutoReplacesAConformingButUnalignedInput)
 {
   // Isotropic-looking in two directions but with distinct sizes: chance alignment is low.
