@@ -116,7 +116,10 @@
       <IntVectorProperty name="KeepInputBoundary" label="Keep Input Boundary"
         command="SetKeepInputBoundary" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Freeze the input boundary surface (only the volume is adapted). Default off.</Documentation>
+        <Documentation>Freeze the input boundary surface (only the volume is adapted). The tets
+          against it can conform to the metric only as far as it does: when targets are not met
+          and over 10% of its edges are outside [1/sqrt2, sqrt2] in the metric, a warning says
+          so. Default off.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="WallTraces" label="Wall Traces"
         command="SetWallTraces" number_of_elements="1" default_values="1">

@@ -196,6 +196,59 @@ std::string where(const Vec3& p)
   return o.str();
 }
 
+/// Why the targets may be out of reach with keepInputBoundary: the share of the frozen
+/// surface's edges outside [1/sqrt2, sqrt2] in the metric when above 10% ("" otherwise). The
+/// tets against a surface that does not conform cannot conform either (a boundary-layer
+/// grid's surface under its own solution's metric: 23% of the volume's edges out of band and
+/// minimum quality 1.5e-6, all at the wall).
+std::string frozenSurfaceMisfit(AdaptContext& ctx)
+{
+  const MutableTetMesh& mesh = ctx.mesh;
+  std::vector<std::array<int, 2>> edges;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+  {
+    if (!mesh.alive(static_cast<int>(t)))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (mesh.neighbours[t][i] >= 0)
+      {
+        continue;
+      }
+      const std::array<int, 3> f = mesh.faceKey(static_cast<int>(t), i);
+      for (int k = 0; k < 3; ++k)
+      {
+        edges.push_back({ { std::min(f[k], f[(k + 1) % 3]), std::max(f[k], f[(k + 1) % 3]) } });
+      }
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::size_t out = 0;
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+  for (const auto& e : edges)
+  {
+    const double l = ctx.edgeLength(e[0], e[1]);
+    out += (l < 1.0 / std::sqrt(2.0) || l > std::sqrt(2.0)) ? 1 : 0;
+    shortest = std::min(shortest, l);
+    longest = std::max(longest, l);
+  }
+  const double share = edges.empty() ? 0.0 : static_cast<double>(out) / edges.size();
+  if (!(share > 0.1))
+  {
+    return {};
+  }
+  std::ostringstream o;
+  o.precision(3);
+  o << "the frozen input boundary (keep input boundary) has " << 100.0 * share
+    << "% of its edges outside [1/sqrt2, sqrt2] in the metric (" << shortest << " to " << longest
+    << "): the tets against it cannot conform; let the boundary adapt, or give it the metric's "
+       "sizes";
+  return o.str();
+}
+
 void summarise(AdaptContext& ctx)
 {
   MutableTetMesh& mesh = ctx.mesh;
@@ -311,6 +364,14 @@ void summarise(AdaptContext& ctx)
     o << "minimum quality " << st.minQuality << " < " << minQualityTarget << " at "
       << where(worstQ);
     st.targetsNotMet.push_back(o.str());
+  }
+  if (ctx.options.keepInputBoundary && !st.targetsNotMet.empty())
+  {
+    const std::string why = frozenSurfaceMisfit(ctx);
+    if (!why.empty())
+    {
+      st.targetsNotMet.push_back(why);
+    }
   }
 }
 

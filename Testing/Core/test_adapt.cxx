@@ -992,6 +992,19 @@ TEST(Adapt, KeepInputBoundaryFreezesTheSurface)
     }
   // ...while the interior was refined.
   EXPECT_GT(r.tets.size(), 3u * cube.tets.size());
+  // Its edges are 1/3 long, 3.3 units in the metric: the unmet targets say why.
+  auto namesTheFrozenSurface = [](const AdaptResult& result)
+  {
+    return std::any_of(result.stats.targetsNotMet.begin(), result.stats.targetsNotMet.end(),
+      [](const std::string& m)
+      {
+        return m.find("frozen input boundary") != std::string::npos &&
+          m.find("100%") != std::string::npos;
+      });
+  };
+  EXPECT_TRUE(namesTheFrozenSurface(r));
+  o.keepInputBoundary = false;
+  EXPECT_FALSE(namesTheFrozenSurface(adaptMesh(in, o, np)));
 }
 
 TEST(AdaptMesh, NamesAMetricLargerThanTheDomain)
