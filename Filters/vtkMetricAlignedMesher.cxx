@@ -284,7 +284,14 @@ int vtkMetricAlignedMesher::RequestData(
   }
   if (!cells.message.empty())
   {
-    vtkWarningMacro(<< cells.message);
+    // Triangles and quads carrying the Boundary Region Array are not meshed but used.
+    const bool patches = cells.skippedCells > 0 && this->BoundaryRegionArrayName &&
+      input->GetCellData()->GetArray(this->BoundaryRegionArrayName);
+    vtkWarningMacro(<< cells.message
+                    << (patches
+                           ? " (those carrying '" + std::string(this->BoundaryRegionArrayName) +
+                             "' give the boundary regions)"
+                           : std::string()));
   }
   if (weld.weldedPoints > 0)
   {
@@ -429,6 +436,12 @@ int vtkMetricAlignedMesher::RequestData(
     this->SetProgressText("transferring fields");
     AlgorithmProgress transferProgress(this, 0.85, 0.9);
     FieldTransferOptions transfer; // the output's own Metric and region ids win
+    // The boundary-region ids live on the boundary patches' faces and go to output 1: carried
+    // from the volume cells to the tets they were -1 everywhere.
+    if (this->BoundaryRegionArrayName)
+    {
+      transfer.skip.push_back(this->BoundaryRegionArrayName);
+    }
     try
     {
       transferFields(input, cells, background, output, transfer, &transferProgress);

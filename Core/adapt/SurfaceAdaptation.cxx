@@ -225,8 +225,9 @@ void adaptSurface(AdaptContext& ctx)
       {
         std::ostringstream o;
         o.precision(3);
-        o << "boundary surface: the splits stopped at " << mesh.points.size()
-          << " points (the metric asks for about " << predicted
+        // The points the splits added (mesh.points also counts the input's volume points).
+        o << "boundary surface: the splits stopped after adding "
+          << mesh.points.size() - startPoints << " points (the metric asks for about " << predicted
           << " on the surface): it is much finer across the surface than the input's "
              "triangulation can follow; the surface is left coarser than the metric";
         ctx.stats.surfaceBudgetMessage = o.str();

@@ -103,6 +103,11 @@ TEST(SurfaceAdaptation, SplitsStopAtTheBudgetWhereTheMetricIsFinerAcrossThanTheS
   EXPECT_NE(f.stats.surfaceBudgetMessage.find("boundary surface"), std::string::npos);
   const double budget = std::max(1000.0, f.options.surfaceVertexCapFactor * predicted);
   EXPECT_LE(static_cast<double>(f.mesh.points.size()), static_cast<double>(before) + budget);
+  // It counts the points the splits added, not the input's volume points with them.
+  EXPECT_NE(f.stats.surfaceBudgetMessage.find(
+              "after adding " + std::to_string(f.mesh.points.size() - before) + " points"),
+    std::string::npos)
+    << f.stats.surfaceBudgetMessage;
   std::vector<Vec3> points;
   std::vector<std::array<int, 4>> tets;
   std::vector<int> remap(f.mesh.points.size(), -1);

@@ -84,6 +84,10 @@ T.check(any("left out" in w for w in run.warnings),
 # The patch is boundary region 0 of the output; the rest of the boundary is not.
 tags = run.boundary.GetCellData().GetArray("BoundaryRegion")
 T.check(tags is not None, "no BoundaryRegion on the output boundary")
+T.check(run.mesh.GetCellData().GetArray("BoundaryRegion") is None,
+        "the patches' BoundaryRegion was carried to the tets (-1 everywhere)")
+T.check(any("give the boundary regions" in w for w in run.warnings),
+        "the skipped patch cells are not said to give the boundary regions: %s" % run.warnings)
 on_wall, elsewhere = set(), set()
 for c in range(run.boundary.GetNumberOfCells()):
     cell = run.boundary.GetCell(c)
