@@ -252,6 +252,11 @@ std::vector<Vec3> toCorePoints(vtkPoints* points)
   return result;
 }
 
+WeldResult findInputCopies(const std::vector<Vec3>& points)
+{
+  return findCoincidentPoints(points, relativeWeldTolerance(points, 1e-10));
+}
+
 TetrahedralizeResult toCoreTetrahedra(vtkUnstructuredGrid* grid, const std::vector<int>* canonical)
 {
   const std::vector<Vec3> points = toCorePoints(grid->GetPoints());

@@ -4,6 +4,7 @@
 
 #include "common/Progress.h"
 #include "mesh/CellTetrahedralizer.h"
+#include "mesh/CoincidentPoints.h"
 #include "metric/Metric.h"
 #include "metric/MetricValidation.h"
 
@@ -58,6 +59,22 @@ vtkSmartPointer<vtkDoubleArray> toVTKSizeTensors(
   const std::vector<Metric>& metrics, const char* name);
 
 std::vector<Vec3> toCorePoints(vtkPoints* points);
+
+/// The input's coincident points (within 1e-10 of its bounding-box diagonal: exact and
+/// round-off copies of shared points, as blocks appended without merging carry), which every
+/// filter reads as one point.
+WeldResult findInputCopies(const std::vector<Vec3>& points);
+
+/// values[i] = values[canonical[i]] for every point of `canonical`: each copy takes what its
+/// canonical point was given.
+template <class T>
+void copyToCopies(const std::vector<int>& canonical, std::vector<T>& values)
+{
+  for (std::size_t i = 0; i < canonical.size(); ++i)
+  {
+    values[i] = values[static_cast<std::size_t>(canonical[i])];
+  }
+}
 
 /// Every cell of the grid, tetrahedralised conformingly (see CellTetrahedralizer). With
 /// `canonical` (one id per point, e.g. WeldResult::canonical), cells are read through it, so

@@ -268,8 +268,7 @@ int vtkMetricAlignedMesher::RequestData(
   // per-zone exports) are read as one mesh: otherwise the copies leave an internal crack that
   // the mesher would keep as boundary. The tolerance only catches exact and round-off copies.
   const std::vector<Vec3> inputPoints = toCorePoints(input->GetPoints());
-  const WeldResult weld =
-    findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
+  const WeldResult weld = findInputCopies(inputPoints);
   TetrahedralizeResult cells = toCoreTetrahedra(input, &weld.canonical);
   if (!cells.ok)
   {

@@ -2,7 +2,6 @@
 
 #include "MetricAlignArrayNames.h"
 #include "MetricAlignVTKConversion.h"
-#include "mesh/CoincidentPoints.h"
 #include "metric/HessianRecovery.h"
 #include "metric/MetricInterpolation.h"
 #include "metric/MultiscaleMetric.h"
@@ -283,8 +282,7 @@ int vtkMetricFromField::RequestData(
   // read as one point, as the mesher does: apart, each copy saw a one-sided patch (H_xx = +-53
   // across the seam of two blocks for a field whose merged Hessian is +-0.2 there).
   const std::vector<Vec3> inputPoints = toCorePoints(input->GetPoints());
-  const WeldResult weld =
-    findCoincidentPoints(inputPoints, relativeWeldTolerance(inputPoints, 1e-10));
+  const WeldResult weld = findInputCopies(inputPoints);
   const TetrahedralizeResult cells = toCoreTetrahedra(input, &weld.canonical);
   if (!cells.ok)
   {
@@ -315,10 +313,7 @@ int vtkMetricFromField::RequestData(
         return 0;
       }
       hessians[k] = std::move(r.hessians);
-      for (std::size_t i = 0; i < weld.canonical.size(); ++i)
-      {
-        hessians[k][i] = hessians[k][static_cast<std::size_t>(weld.canonical[i])];
-      }
+      copyToCopies(weld.canonical, hessians[k]);
     }
     MultiscaleOptions options;
     options.p = this->P;
@@ -350,10 +345,7 @@ int vtkMetricFromField::RequestData(
     output->ShallowCopy(input);
     giveUnusedCellPointsTheirCellsMetric(input, cells, m.metrics);
     m.metrics.resize(cells.numInputPoints);
-    for (std::size_t i = 0; i < weld.canonical.size(); ++i)
-    {
-      m.metrics[i] = m.metrics[static_cast<std::size_t>(weld.canonical[i])]; // graded copies too
-    }
+    copyToCopies(weld.canonical, m.metrics); // graded copies too
     if (weld.weldedPoints > 0)
     {
       vtkWarningMacro(<< weld.weldedPoints
